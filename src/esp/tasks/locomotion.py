@@ -1,0 +1,86 @@
+"""FORWARD LOCOMOTION (paper section 4.1).
+
+Fitness interleaves an efficiency score into a discretised speed score:
+    fitness = step * (floor(s / step) + e) / s_max
+s is the speed of the creature's centre of mass over the measured period, taken as
+straight-line horizontal displacement over time (so circling or jittering in place
+earns nothing) and capped at s_max; e in [0, 1] is efficiency, 1 / (1 + cost of
+transport), with cost of transport = muscle work / (mass * g * distance). Speed is
+the primary factor; among creatures of about the same speed the efficient one wins.
+
+What cannot be cheated, and why:
+- measurement starts after `settle` seconds, so falling over or bouncing off the floor
+  at the start earns nothing;
+- a creature without working muscles cannot move on flat ground after settling;
+- limbs flung above the speed cap, non-finite states and MuJoCo warnings end the
+  rollout as a failure (fitness 0), see esp.sim.rollout;
+- segments that interpenetrate when built are excluded from colliding with each other
+  (esp.body.mjcf), so no energy comes from overlap.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from esp.sim.world import Scene
+from esp.tasks.registry import Scenario, Task, register_task
+
+GRAVITY = 9.81
+
+
+@dataclass(frozen=True, kw_only=True)
+class ForwardParams:
+    """duration: measured seconds. settle: seconds before measurement starts.
+    step: speed discretisation (the paper's sigma), m/s. max_speed: s_max, m/s."""
+
+    duration: float = 10.0
+    settle: float = 1.0
+    step: float = 0.05
+    max_speed: float = 1.5
+
+
+def forward_fitness(speed: float, efficiency: float, step: float, max_speed: float) -> float:
+    """step * (floor(min(speed, max_speed) / step) + efficiency) / max_speed."""
+    s = min(max(speed, 0.0), max_speed)
+    e = min(max(efficiency, 0.0), 1.0)
+    return step * (math.floor(s / step + 1e-9) + e) / max_speed
+
+
+def efficiency(work: float, mass: float, distance: float) -> float:
+    """1 / (1 + cost of transport); 0 when the creature did not move."""
+    if distance <= 1e-9 or mass <= 0.0:
+        return 0.0
+    return 1.0 / (1.0 + work / (mass * GRAVITY * distance))
+
+
+def horizontal_travel(result) -> tuple[float, np.ndarray]:
+    """Straight-line horizontal displacement of the centre of mass during measurement."""
+    delta = np.asarray(result.com[-1][:2]) - np.asarray(result.settled_com[:2])
+    return float(np.hypot(delta[0], delta[1])), delta
+
+
+@register_task
+class ForwardLocomotion(Task):
+    name = "forward"
+    Params = ForwardParams
+
+    def scenarios(self, params: ForwardParams, rng: np.random.Generator):
+        return [Scenario(name="flat", scene=Scene(), duration=params.duration,
+                         settle=params.settle)]
+
+    def score(self, params: ForwardParams, scenario: Scenario, result, built):
+        distance, delta = horizontal_travel(result)
+        speed = distance / scenario.duration
+        mass = float(built.model.body_subtreemass[built.root_body])
+        eff = efficiency(float(result.muscle_work), mass, distance)
+        fitness = forward_fitness(speed, eff, params.step, params.max_speed)
+        length = built.plan.body_length
+        return fitness, {
+            "speed": speed,
+            "efficiency": eff,
+            "body_lengths_per_second": speed / length if length > 0 else 0.0,
+            "heading": math.atan2(delta[1], delta[0]),
+        }

@@ -1,0 +1,102 @@
+"""The task registry: every fitness task by name (paper section 4: one task per skill).
+
+A task turns its parameters into scenarios (a scene, a duration, a start pose), and
+rollouts of those scenarios into one fitness. Tasks register with `@register_task`;
+tests run over the whole registry, so a new task is tested the day it is added.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from abc import ABC, abstractmethod
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+import numpy as np
+
+from esp.errors import InputError
+from esp.sim.world import Scene
+
+
+@dataclass(frozen=True, kw_only=True)
+class Scenario:
+    """One test of a task: the scene, how long to run, and where the light goes.
+
+    settle: seconds the creature runs before measurement starts (it lands and
+      stops bouncing; nothing it gains then counts). duration: measured seconds.
+    light_paths: per light, (time s, position) waypoints, linearly interpolated.
+    """
+
+    name: str
+    scene: Scene
+    duration: float
+    settle: float = 1.0
+    light_paths: tuple[tuple[tuple[float, tuple[float, float, float]], ...], ...] = ()
+    info: Mapping[str, float] = field(default_factory=dict)
+
+
+class Task(ABC):
+    """A fitness task. Subclasses set `name` and `Params` (a frozen kw_only dataclass
+    whose fields, with units in its docstring, are the task's parameters)."""
+
+    name: ClassVar[str]
+    Params: ClassVar[type]
+
+    def parse_params(self, values: Mapping[str, Any], source: str = "<task params>"):
+        """Params from a plain mapping, with a clear error for unknown or bad values."""
+        known = {f.name: f for f in dataclasses.fields(self.Params)}
+        for key, value in values.items():
+            if key not in known:
+                raise InputError(source, key, f"unknown parameter of task '{self.name}' "
+                                 f"(known: {', '.join(sorted(known))})")
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise InputError(source, key, f"must be a number, got {value!r}")
+            if not math.isfinite(value):
+                raise InputError(source, key, "must be finite")
+        params = self.Params(**values)
+        for name in known:
+            if getattr(params, name) < 0:
+                raise InputError(source, name, "must not be negative")
+        return params
+
+    @abstractmethod
+    def scenarios(self, params, rng: np.random.Generator) -> Sequence[Scenario]:
+        """The scenarios one evaluation runs (all share one scene layout)."""
+
+    @abstractmethod
+    def score(self, params, scenario: Scenario, result, built) -> tuple[float, dict]:
+        """Score of one scenario's rollout, and figures worth recording."""
+
+    def combine(self, params, scores: Sequence[float]) -> float:
+        """One fitness from the scenario scores; the mean unless a task says otherwise."""
+        return float(np.mean(scores)) if len(scores) else 0.0
+
+
+_TASKS: dict[str, Task] = {}
+
+
+def register_task(cls: type[Task]) -> type[Task]:
+    """Class decorator adding a task to the registry under its `name`."""
+    if cls.name in _TASKS:
+        raise ValueError(f"task '{cls.name}' registered twice")
+    _TASKS[cls.name] = cls()
+    return cls
+
+
+def _load_builtin() -> None:
+    # Imported for their registration side effect.
+    from esp.tasks import locomotion  # noqa: F401
+
+
+def get_task(name: str, source: str = "<argument>") -> Task:
+    _load_builtin()
+    if name not in _TASKS:
+        raise InputError(source, "task", f"unknown task '{name}' (known: {', '.join(task_names())})")
+    return _TASKS[name]
+
+
+def task_names() -> list[str]:
+    _load_builtin()
+    return sorted(_TASKS)
