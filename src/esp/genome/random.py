@@ -1,0 +1,174 @@
+"""Random initial creatures for evolution (Sims 1994 as used in paper section 2.1).
+
+A root plus a few segment genes joined by edges, now and then recursive or reflected,
+muscles in antagonist pairs across each joint, and a small brain of oscillators,
+constants and processing nodes wired so that every effector has a driver.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from esp.brain.nodes import NODE_TYPES
+from esp.errors import ExpressionError
+from esp.genome.expand import expand
+from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
+from esp.genome.sync import SENSOR_TYPES, normalize
+from esp.genome.types import JOINT_TYPES, SHAPES, BrainNode, Genome, Joint, Muscle, Segment
+
+# Mostly hinges; every joint type appears now and then.
+_JOINT_WEIGHTS = {"revolute": 0.55, "spherical": 0.2, "fixed": 0.05, "prismatic": 0.1,
+                  "cylindrical": 0.1}
+_PROCESSING = ("scale", "complement", "multiply", "sum", "difference", "threshold",
+               "derivative", "delay", "absolute_difference", "switch", "divide")
+
+
+def random_unit(rng: np.random.Generator) -> tuple[float, float, float]:
+    """A uniformly random direction (never the zero vector), components in [-1, 1]."""
+    while True:
+        v = rng.normal(size=3)
+        n = float(np.linalg.norm(v))
+        if n > 1e-6:
+            return tuple(float(x) for x in v / n)
+
+
+def random_segment(rng: np.random.Generator, sid: int, limits: MorphologyLimits) -> Segment:
+    lo, hi = limits.half_size
+    # Log-uniform sizes; the upper part of the range is rarely useful for a first body.
+    size = tuple(float(np.exp(rng.uniform(math.log(lo * 2), math.log(hi * 0.6))))
+                 for _ in range(3))
+    return Segment(id=sid, shape=SHAPES[int(rng.integers(len(SHAPES)))], size=size,
+                   density=float(rng.uniform(*limits.density)),
+                   friction=float(rng.uniform(*limits.friction)), recursive_limit=1)
+
+
+def random_params(rng: np.random.Generator, type_name: str) -> dict[str, float]:
+    out = {}
+    for name, p in NODE_TYPES[type_name].params.items():
+        v = float(rng.uniform(p.low, p.high))
+        out[name] = float(round(v)) if p.integer else v
+    return out
+
+
+def antagonist_muscles(rng: np.random.Generator, mid: int, joint: Joint, count: int,
+                       limits: MorphologyLimits) -> list[Muscle]:
+    """Muscles on opposite sides of the joint: offset from the anchor along +-u."""
+    a = np.array(joint.anchor) / np.linalg.norm(joint.anchor)
+    u = np.cross(a, random_unit(rng))
+    u = u / max(float(np.linalg.norm(u)), 1e-9)
+    strength = float(np.exp(rng.uniform(math.log(200.0), math.log(limits.muscle_strength[1]))))
+    out = []
+    for k in range(count):
+        side = 1.0 if k == 0 else -1.0
+        parent = a + 0.8 * side * u
+        parent = parent / np.abs(parent).max()
+        # The child faces the parent with its local -x (attachment frame convention).
+        child = np.array([-1.0, 0.8 * side * u[1], 0.8 * side * u[2]])
+        child = child / np.abs(child).max()
+        out.append(Muscle(id=mid + k, joint=joint.id,
+                          parent_point=tuple(float(x) for x in parent),
+                          child_point=tuple(float(x) for x in child), strength=strength))
+    return out
+
+
+def random_genome(rng: np.random.Generator, limits: MorphologyLimits = DEFAULT_LIMITS,
+                  min_extra_segments: int = 1, max_extra_segments: int = 5,
+                  internal_nodes: tuple[int, int] = (5, 25)) -> Genome:
+    """A plausible, valid, normalized first creature within the segment cap."""
+    next_id = 1
+    root = random_segment(rng, next_id, limits)
+    next_id += 1
+    segments, joints, muscles = [root], [], []
+    names, weights = list(_JOINT_WEIGHTS), np.array(list(_JOINT_WEIGHTS.values()))
+    assert set(names) <= set(JOINT_TYPES)
+    for _ in range(int(rng.integers(min_extra_segments, max_extra_segments + 1))):
+        seg = random_segment(rng, next_id, limits)
+        next_id += 1
+        if rng.random() < 0.25:
+            seg = replace(seg, recursive_limit=int(rng.integers(2, 4)))
+        parent = segments[int(rng.integers(len(segments)))]
+        segments.append(seg)
+        anchor = random_unit(rng)
+        kind = str(rng.choice(names, p=weights / weights.sum()))
+        edges = [Joint(id=next_id, parent=parent.id, child=seg.id, type=kind, anchor=anchor,
+                       orientation=tuple(float(x) for x in rng.uniform(-0.5, 0.5, 3)),
+                       scale=float(rng.uniform(0.75, 1.0)))]
+        next_id += 1
+        if rng.random() < 0.3:
+            # A reflected twin edge gives a symmetric pair of limbs.
+            edges.append(replace(edges[0], id=next_id, reflect=True,
+                                 anchor=(anchor[0], -anchor[1], anchor[2])))
+            next_id += 1
+        if seg.recursive_limit > 1:
+            edges.append(Joint(id=next_id, parent=seg.id, child=seg.id, type=kind,
+                               anchor=random_unit(rng), orientation=(0.0, 0.0, 0.0),
+                               scale=float(rng.uniform(0.7, 0.95))))
+            next_id += 1
+        for e in edges:
+            joints.append(e)
+            if e.type != "fixed":
+                new = antagonist_muscles(rng, next_id, e, int(rng.integers(1, 3)), limits)
+                muscles.extend(new)
+                next_id += len(new)
+    genome = Genome(root=root.id, segments=tuple(segments), joints=tuple(joints),
+                    muscles=tuple(muscles))
+    genome = _fit_cap(genome, limits)
+    return _random_brain(rng, normalize(genome, limits.max_segments), internal_nodes, limits)
+
+
+def _fit_cap(genome: Genome, limits: MorphologyLimits) -> Genome:
+    # Lower recursion, then drop the last edges, until the body fits every cap.
+    while True:
+        try:
+            n_muscles = _phenotype_muscles(genome, limits)
+            if n_muscles <= limits.max_muscles and 3 * n_muscles + 30 <= limits.max_brain_nodes:
+                return genome
+        except ExpressionError:
+            pass
+        deep = [s for s in genome.segments if s.recursive_limit > 1]
+        if deep:
+            s = deep[-1]
+            genome = replace(genome, segments=tuple(
+                replace(x, recursive_limit=x.recursive_limit - 1) if x is s else x
+                for x in genome.segments))
+        else:
+            genome = replace(genome, joints=genome.joints[:-1])
+
+
+def _phenotype_muscles(genome: Genome, limits: MorphologyLimits) -> int:
+    instances = expand(genome, limits.max_segments)
+    per_joint: dict[int, int] = {}
+    for m in genome.muscles:
+        per_joint[m.joint] = per_joint.get(m.joint, 0) + 1
+    return sum(per_joint.get(i.joint, 0) for i in instances)
+
+
+def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, int],
+                  limits: MorphologyLimits) -> Genome:
+    brain = list(genome.brain)
+    next_id = genome.next_id()
+    room = limits.max_brain_nodes - len(brain)
+    total = min(int(rng.integers(counts[0], counts[1] + 1)), room)
+    n_sources = max(1, min(total, int(rng.integers(2, 7))))
+    sources = []
+    for k in range(n_sources):
+        kind = "sinusoidal" if k == 0 or rng.random() < 0.75 else "constant"
+        sources.append(BrainNode(id=next_id, type=kind, params=random_params(rng, kind)))
+        next_id += 1
+    readable = [n.id for n in brain if n.type in SENSOR_TYPES] + [n.id for n in sources]
+    processing = []
+    for _ in range(total - n_sources):
+        kind = _PROCESSING[int(rng.integers(len(_PROCESSING)))]
+        arity = NODE_TYPES[kind].arity or 1
+        inputs = tuple(int(readable[int(rng.integers(len(readable)))]) for _ in range(arity))
+        processing.append(BrainNode(id=next_id, type=kind, params=random_params(rng, kind),
+                                    inputs=inputs))
+        readable.append(next_id)
+        next_id += 1
+    drivers = [n.id for n in sources + processing]
+    brain = [replace(n, inputs=(drivers[int(rng.integers(len(drivers)))],))
+             if n.type == "muscle" else n for n in brain]
+    return replace(genome, brain=tuple(brain + sources + processing))
