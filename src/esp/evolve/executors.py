@@ -1,0 +1,91 @@
+"""Executors: how a generation's evaluations are spread over workers (paper section 2.1).
+
+An executor maps a plain, picklable function over a list and returns results in input
+order. Evaluation results depend only on their inputs, so every executor gives the same
+run. A cluster backend (Ray) is one more class with the same two methods.
+"""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import os
+import signal
+from collections.abc import Callable, Iterable
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any, Protocol
+
+
+class Executor(Protocol):
+    """Maps `fn` over `items`, results in input order."""
+
+    def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]: ...
+
+    def close(self) -> None: ...
+
+
+class SerialExecutor:
+    """Everything in this process, one item after another (tests, debugging)."""
+
+    workers = 1
+
+    def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]:
+        return [fn(item) for item in items]
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self) -> SerialExecutor:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _ignore_sigint() -> None:
+    # Ctrl-C goes to the whole process group; only the driver should react to it.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def default_workers() -> int:
+    """All cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:
+        return max(1, os.cpu_count() or 1)
+
+
+class ProcessExecutor:
+    """A pool of local worker processes (forkserver: no inherited MuJoCo or lock state).
+
+    Items go out in chunks of about len(items) / (4 * workers) so per-task overhead stays
+    small while the load still balances over slow and fast evaluations.
+    """
+
+    def __init__(self, workers: int | None = None, *, start_method: str = "forkserver"):
+        self.workers = workers or default_workers()
+        context = multiprocessing.get_context(start_method)
+        self._pool = ProcessPoolExecutor(
+            max_workers=self.workers, mp_context=context, initializer=_ignore_sigint)
+
+    def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]:
+        items = list(items)
+        if not items:
+            return []
+        chunk = max(1, math.ceil(len(items) / (4 * self.workers)))
+        return list(self._pool.map(fn, items, chunksize=chunk))
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def __enter__(self) -> ProcessExecutor:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def make_executor(workers: int | None) -> Executor:
+    """Serial for one worker (no process start-up cost), else a process pool."""
+    n = workers or default_workers()
+    return SerialExecutor() if n == 1 else ProcessExecutor(n)

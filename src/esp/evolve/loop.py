@@ -1,0 +1,169 @@
+"""The generational loop (paper section 2.1), with shaping and a resumable record.
+
+`evolve` runs one stage: generation 0 (random, or from seed genomes), then breeding and
+evaluation until `generations` or until the best fitness reaches `target_fitness`. With a
+store, each generation is written in one transaction once it is evaluated, and a stage
+that already has generations continues after the last complete one: a resumed run gives
+exactly the results of an uninterrupted one. The ESP runner calls `evolve` once per stage
+with its own seed genomes, Variation (permissions) and stage name.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import statistics
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from functools import partial
+from typing import Any
+
+from esp.evolve.executors import Executor
+from esp.evolve.population import (
+    Individual,
+    Variation,
+    diversity,
+    eval_seed,
+    initial_population,
+    next_generation,
+)
+from esp.evolve.selection import elite_indices
+from esp.evolve.settings import EvolutionSettings, settings_to_dict
+from esp.store.db import GenerationRow, IndividualRow, RunStore
+from esp.tasks.evaluate import EvalRequest, Evaluation, evaluate
+
+EvaluateFn = Callable[[dict, EvalRequest], Evaluation]
+
+
+@dataclass(frozen=True, kw_only=True)
+class EvolutionResult:
+    """How a stage ended. `finished` is False when it stopped early on `stop_after`."""
+
+    champion: Individual
+    champion_generation: int
+    population: tuple[Individual, ...]
+    history: tuple[GenerationRow, ...]
+    reached_target: bool
+    finished: bool
+
+
+def check_task(settings: EvolutionSettings, source: str = "<settings>") -> None:
+    """Refuse an unknown task or bad task parameters (every shaping stage) before a run."""
+    from esp.tasks.registry import get_task
+
+    task = get_task(settings.task, source)
+    task.parse_params(settings.params_at(0), source)
+    for stage in settings.shaping:
+        task.parse_params(settings.params_at(stage.from_generation), source)
+
+
+def _call(fn: EvaluateFn, item: tuple[dict, EvalRequest]) -> Evaluation:
+    return fn(*item)
+
+
+def _key(params: dict) -> str:
+    return json.dumps(params, sort_keys=True)
+
+
+def evolve(settings: EvolutionSettings, *, executor: Executor,
+           evaluate_fn: EvaluateFn = evaluate, store: RunStore | None = None,
+           stage: str = "evolve", variation: Variation | None = None,
+           seeds: Sequence[dict] | None = None, stop_after: int | None = None,
+           on_generation: Callable[[GenerationRow], Any] | None = None) -> EvolutionResult:
+    """Run (or continue) one stage of evolution.
+
+    evaluate_fn: a picklable function (genome JSON, EvalRequest) -> Evaluation.
+    seeds: genome documents for generation 0 (default: random genomes).
+    stop_after: stop once this many generations are recorded (the stage stays open and
+      `evolve` with the same arguments continues it).
+    on_generation: called with each new generation's statistics (progress display).
+    """
+    variation = replace(variation or Variation(), rates=settings.mutation)
+    request_seed = eval_seed(settings.seed)
+    stage_id = store.stage(stage, settings_to_dict(settings)) if store else None
+    history: list[GenerationRow] = []
+    population: list[Individual] = []
+    start = 0
+    if store is not None:
+        last = store.last_generation(stage_id)
+        if last is not None:
+            history = store.generations(stage_id)
+            population = [_from_row(r) for r in store.individuals(stage_id, last)]
+            start = last + 1
+    prev_params = history[-1].task_params if history else None
+
+    def done(gen_count: int) -> bool:
+        reached = _reached(settings, history)
+        return reached or gen_count >= settings.generations
+
+    generation = start
+    while not done(generation) and (stop_after is None or generation < stop_after):
+        began = time.perf_counter()
+        if generation == 0:
+            candidates = initial_population(settings, variation, seeds)
+        else:
+            candidates = next_generation(population, settings, variation, generation)
+        params = settings.params_at(generation)
+        # An elite keeps its fitness only if the fitness it has means the same thing.
+        same = prev_params is not None and _key(prev_params) == _key(params)
+        todo = [i for i, c in enumerate(candidates) if not (c.origin == "elite" and same)]
+        request = EvalRequest(task=settings.task, params=params, seed=request_seed)
+        eval_began = time.perf_counter()
+        results = executor.map(partial(_call, evaluate_fn),
+                               [(candidates[i].genome, request) for i in todo])
+        eval_time = time.perf_counter() - eval_began
+        for i, res in zip(todo, results, strict=True):
+            fitness, failure = float(res.fitness), res.failure
+            # A non-finite score is a failure, never a good fitness.
+            if not math.isfinite(fitness):
+                fitness, failure = 0.0, failure or f"non-finite fitness {fitness}"
+            candidates[i] = replace(candidates[i], fitness=fitness, failure=failure,
+                                    evaluated=True)
+        population = candidates
+        stats = _stats(generation, params, population, len(todo), eval_time,
+                       time.perf_counter() - began)
+        history.append(stats)
+        if store is not None:
+            rows = [_to_row(i, ind) for i, ind in enumerate(population)]
+            best = elite_indices([p.fitness for p in population], 1)[0]
+            store.write_generation(stage_id, stats, rows, rows[best])
+        if on_generation is not None:
+            on_generation(stats)
+        prev_params = params
+        generation += 1
+
+    finished = done(generation)
+    if store is not None and finished:
+        store.finish_stage(stage_id)
+    best = elite_indices([p.fitness for p in population], 1)[0]
+    return EvolutionResult(champion=population[best], champion_generation=generation - 1,
+                           population=tuple(population), history=tuple(history),
+                           reached_target=_reached(settings, history), finished=finished)
+
+
+def _reached(settings: EvolutionSettings, history: Sequence[GenerationRow]) -> bool:
+    target = settings.target_fitness
+    return target is not None and bool(history) and history[-1].best >= target
+
+
+def _stats(generation: int, params: dict, population: Sequence[Individual], evaluations: int,
+           eval_time: float, wall: float) -> GenerationRow:
+    fitness = [p.fitness for p in population]
+    return GenerationRow(
+        generation=generation, task_params=dict(params), best=max(fitness),
+        mean=statistics.fmean(fitness), median=statistics.median(fitness),
+        diversity=diversity([p.genome for p in population]),
+        failures=sum(p.failure is not None for p in population), evaluations=evaluations,
+        evals_per_second=evaluations / eval_time if eval_time > 0 else 0.0, wall_time=wall)
+
+
+def _to_row(index: int, ind: Individual) -> IndividualRow:
+    return IndividualRow(index=index, genome=ind.genome, fitness=ind.fitness,
+                         failure=ind.failure, origin=ind.origin, parents=ind.parents,
+                         evaluated=ind.evaluated)
+
+
+def _from_row(row: IndividualRow) -> Individual:
+    return Individual(genome=row.genome, origin=row.origin, parents=row.parents,
+                      fitness=row.fitness, failure=row.failure, evaluated=row.evaluated)

@@ -1,0 +1,160 @@
+"""Populations and breeding (paper section 2.1): elitism, selection, crossover, grafting
+and mutation, generation by generation.
+
+Individuals carry their genome as a JSON document, the form that is evaluated, stored
+and resumed, so an interrupted and resumed run breeds from exactly the same data as an
+uninterrupted one. Every random choice comes from a Generator made from
+SeedSequence([seed, generation, index, purpose]): no result depends on worker count or
+on the order in which evaluations finish.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from esp.evolve.selection import elite_indices, select
+from esp.evolve.settings import EvolutionSettings
+from esp.genome.codec import genome_from_dict, genome_to_dict
+from esp.genome.crossover import crossover, graft
+from esp.genome.limits import MorphologyLimits
+from esp.genome.mutate import MutationRates, Permissions, mutate
+from esp.genome.random import random_genome
+
+# The `purpose` entry of every SeedSequence, so streams never overlap.
+PURPOSE_INIT = 0
+PURPOSE_BREED = 1
+PURPOSE_EVAL = 2
+
+ORIGINS = ("random", "seed", "elite", "mutation", "crossover", "graft")
+
+
+def rng_for(seed: int, generation: int, index: int, purpose: int) -> np.random.Generator:
+    """The Generator for one individual's one purpose."""
+    return np.random.default_rng(np.random.SeedSequence([seed, generation, index, purpose]))
+
+
+def eval_seed(seed: int) -> int:
+    """Seed of the task's scenarios: one per run, so a genome's fitness is a pure function
+    of the genome and the task parameters (which is why an elite can keep its fitness)."""
+    return int(np.random.SeedSequence([seed, PURPOSE_EVAL]).generate_state(1)[0])
+
+
+@dataclass(frozen=True, kw_only=True)
+class Individual:
+    """One member of a generation.
+
+    parents: indices into the previous generation (for generation 0 made from seed
+      genomes: indices into the seed list). evaluated: False when an elite kept the
+      fitness it had, because the task parameters did not change.
+    """
+
+    genome: dict
+    origin: str
+    parents: tuple[int, ...] = ()
+    fitness: float = 0.0
+    failure: str | None = None
+    evaluated: bool = True
+
+
+@dataclass(frozen=True, kw_only=True)
+class Variation:
+    """The genome operators with their settings, working on genome JSON documents.
+    The ESP runner passes its own Permissions (what a stage may change)."""
+
+    rates: MutationRates = field(default_factory=MutationRates)
+    permissions: Permissions = field(default_factory=Permissions)
+    limits: MorphologyLimits = field(default_factory=MorphologyLimits)
+
+    def random(self, rng: np.random.Generator) -> dict:
+        return _plain(genome_to_dict(random_genome(rng, limits=self.limits)))
+
+    def mutate(self, genome: dict, rng: np.random.Generator) -> dict:
+        g = mutate(_decode(genome), rng, rates=self.rates, permissions=self.permissions,
+                   limits=self.limits)
+        return _plain(genome_to_dict(g))
+
+    def cross(self, a: dict, b: dict, rng: np.random.Generator, how: str) -> dict:
+        op = crossover if how == "crossover" else graft
+        child = op(_decode(a), _decode(b), rng)
+        g = mutate(child, rng, rates=self.rates, permissions=self.permissions,
+                   limits=self.limits)
+        return _plain(genome_to_dict(g))
+
+
+def _decode(genome: dict):
+    return genome_from_dict(genome, "<population>")
+
+
+def _plain(doc: dict) -> dict:
+    # The exact JSON round trip the store applies: tuples become lists, keys become text.
+    return json.loads(json.dumps(doc, sort_keys=True))
+
+
+def initial_population(settings: EvolutionSettings, variation: Variation,
+                       seeds: Sequence[dict] | None = None) -> list[Individual]:
+    """Generation 0: random genomes, or the given seed genomes followed by mutants of
+    them (seed i % len(seeds)) up to the population size."""
+    out: list[Individual] = []
+    for index in range(settings.population):
+        rng = rng_for(settings.seed, 0, index, PURPOSE_INIT)
+        if not seeds:
+            out.append(Individual(genome=variation.random(rng), origin="random"))
+        elif index < len(seeds):
+            out.append(Individual(genome=_plain(seeds[index]), origin="seed",
+                                  parents=(index,)))
+        else:
+            k = index % len(seeds)
+            out.append(Individual(genome=variation.mutate(_plain(seeds[k]), rng),
+                                  origin="mutation", parents=(k,)))
+    return out
+
+
+def next_generation(previous: Sequence[Individual], settings: EvolutionSettings,
+                    variation: Variation, generation: int) -> list[Individual]:
+    """Breed generation `generation` from the evaluated `previous` one: the `elite` best
+    unchanged (fitness kept), the rest offspring of selected parents."""
+    fitness = [p.fitness for p in previous]
+    elites = elite_indices(fitness, settings.elite)
+    out = [Individual(genome=previous[i].genome, origin="elite", parents=(i,),
+                      fitness=previous[i].fitness, failure=previous[i].failure,
+                      evaluated=False) for i in elites]
+    for index in range(len(out), settings.population):
+        rng = rng_for(settings.seed, generation, index, PURPOSE_BREED)
+        u = rng.random()
+        if u < settings.crossover_rate + settings.graft_rate:
+            how = "crossover" if u < settings.crossover_rate else "graft"
+            a, b = select(fitness, settings.selection, rng, count=2)
+            genome = variation.cross(previous[a].genome, previous[b].genome, rng, how)
+            out.append(Individual(genome=genome, origin=how, parents=(a, b)))
+        else:
+            (a,) = select(fitness, settings.selection, rng, count=1)
+            out.append(Individual(genome=variation.mutate(previous[a].genome, rng),
+                                  origin="mutation", parents=(a,)))
+    return out
+
+
+def structure(genome: dict) -> np.ndarray:
+    """Structural counts of a genome document: the length of every top-level list
+    (segments, joints, muscles, photoreceptors, brain, ...) plus the number of brain wires."""
+    counts = [len(v) for _, v in sorted(genome.items()) if isinstance(v, list)]
+    wires = sum(len(n.get("inputs", [])) for n in genome.get("brain", [])
+                if isinstance(n, dict))
+    return np.asarray([*counts, wires], dtype=np.float64)
+
+
+def diversity(genomes: Sequence[dict]) -> float:
+    """Mean pairwise L1 distance between structural count vectors: on average, by how
+    many segments, joints, muscles, receptors, brain nodes and wires two members differ.
+    0 for a population of one shape."""
+    vectors = [structure(g) for g in genomes]
+    width = max(len(v) for v in vectors)
+    m = np.stack([np.pad(v, (0, width - len(v))) for v in vectors])
+    n = len(m)
+    if n < 2:
+        return 0.0
+    total = np.abs(m[:, None, :] - m[None, :, :]).sum()
+    return float(total / (n * (n - 1)))

@@ -1,0 +1,244 @@
+"""Evolution settings (paper section 2.1): population, selection, variation, shaping.
+
+One frozen dataclass declares every option once. TOML loading, the JSON copy saved with
+each run, and the `esp evolve` command-line flags are all derived from its fields, so a
+new option is one new field (with its help text in the field metadata).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from collections.abc import Mapping
+from dataclasses import MISSING, dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+from esp.errors import InputError
+from esp.genome.mutate import MutationRates
+
+SELECTIONS = ("rank", "proportional")
+
+
+def _opt(default: Any, help: str, **kw: Any) -> Any:
+    # The help text lives next to the field so docs, TOML errors and CLI flags share it.
+    if callable(default) and not isinstance(default, int | float | str | bool):
+        return field(default_factory=default, metadata={"help": help, **kw})
+    return field(default=default, metadata={"help": help, **kw})
+
+
+@dataclass(frozen=True, kw_only=True)
+class ShapingStage:
+    """From generation `from_generation` on, evaluate with the task parameters updated by
+    `params` (later stages override earlier ones; the base is EvolutionSettings.task_params).
+    """
+
+    from_generation: int
+    params: Mapping[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, kw_only=True)
+class EvolutionSettings:
+    """Everything that decides the results of one evolution; see each field's help text
+    (units included). `workers` alone never changes results, only speed."""
+
+    task: str = _opt("forward", "registered task to evolve for (see esp.tasks.registry)")
+    task_params: Mapping[str, Any] = _opt(dict, "task parameters (task defaults if omitted)")
+    population: int = _opt(60, "individuals per generation", cli=True)
+    generations: int = _opt(40, "generations to run, generation 0 included", cli=True)
+    elite: int = _opt(3, "best individuals copied unchanged into the next generation", cli=True)
+    selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
+    crossover_rate: float = _opt(0.2, "probability an offspring comes from crossover", cli=True)
+    graft_rate: float = _opt(0.1, "probability an offspring comes from grafting", cli=True)
+    mutation: MutationRates = _opt(MutationRates, "mutation rates (see esp.genome.mutate)")
+    seed: int = _opt(0, "run seed; same seed and settings give identical results", cli=True)
+    workers: int | None = _opt(None, "evaluation worker processes (default: all cores)",
+                               cli=True)
+    target_fitness: float | None = _opt(
+        None, "stop early once the best fitness reaches this (default: never)", cli=True)
+    shaping: tuple[ShapingStage, ...] = _opt(
+        tuple, "fitness schedule: task parameter overrides from a generation on")
+
+    def params_at(self, generation: int) -> dict[str, Any]:
+        """Task parameters in force at `generation` (base params plus shaping overrides)."""
+        params = dict(self.task_params)
+        for stage in sorted(self.shaping, key=lambda s: s.from_generation):
+            if stage.from_generation <= generation:
+                params.update(stage.params)
+        return params
+
+
+def option_fields() -> list:
+    """The fields exposed as command-line flags (scalar options)."""
+    return [f for f in fields(EvolutionSettings) if f.metadata.get("cli")]
+
+
+def settings_to_dict(settings: EvolutionSettings) -> dict[str, Any]:
+    """A JSON/TOML-able dict; None values are left out (TOML has no null)."""
+    out: dict[str, Any] = {}
+    for f in fields(EvolutionSettings):
+        value = getattr(settings, f.name)
+        if value is None:
+            continue
+        if f.name == "mutation":
+            value = {m.name: getattr(value, m.name) for m in fields(value)}
+        elif f.name == "shaping":
+            value = [{"from_generation": s.from_generation, "params": dict(s.params)}
+                     for s in value]
+        elif f.name == "task_params":
+            value = dict(value)
+        out[f.name] = value
+    return out
+
+
+def settings_from_dict(data: Mapping[str, Any], source: str = "<settings>") -> EvolutionSettings:
+    """Validate a dict (from TOML, JSON or the CLI) into settings; InputError on any mistake."""
+    if not isinstance(data, Mapping):
+        raise InputError(source, "", "settings must be a table")
+    known = {f.name: f for f in fields(EvolutionSettings)}
+    values: dict[str, Any] = {}
+    for key, value in data.items():
+        if key not in known:
+            raise InputError(source, key, f"unknown setting (known: {', '.join(known)})")
+        if key == "mutation":
+            values[key] = _mutation(value, source)
+        elif key == "shaping":
+            values[key] = _shaping(value, source)
+        elif key == "task_params":
+            values[key] = _table(value, source, key)
+        else:
+            values[key] = _scalar(known[key], value, source)
+    settings = EvolutionSettings(**values)
+    _check(settings, source)
+    return settings
+
+
+def load_settings(path: str | Path, overrides: Mapping[str, Any] | None = None
+                  ) -> EvolutionSettings:
+    """Settings from a TOML file, with `overrides` (e.g. CLI flags) taking precedence."""
+    path = Path(path)
+    source = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise InputError(source, "", f"cannot read settings file: {err.strerror}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise InputError(source, "", f"not valid TOML: {err}") from None
+    data.update(overrides or {})
+    return settings_from_dict(data, source)
+
+
+def with_overrides(settings: EvolutionSettings, overrides: Mapping[str, Any],
+                   source: str = "<argument>") -> EvolutionSettings:
+    """A copy of `settings` with validated overrides applied."""
+    merged = settings_to_dict(settings)
+    merged.update(overrides)
+    return settings_from_dict(merged, source)
+
+
+def _scalar(f, value: Any, source: str) -> Any:
+    kind = f.type.replace(" | None", "")
+    if value is None and "None" in f.type:
+        return None
+    # bool is an int subclass in Python; a boolean never means a count here.
+    if isinstance(value, bool):
+        raise InputError(source, f.name, f"expected {kind}, got a boolean")
+    if kind == "int":
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)
+        if not isinstance(value, int):
+            raise InputError(source, f.name, f"expected an integer, got {value!r}")
+        return value
+    if kind == "float":
+        if not isinstance(value, int | float):
+            raise InputError(source, f.name, f"expected a number, got {value!r}")
+        if not math.isfinite(value):
+            raise InputError(source, f.name, "must be a finite number")
+        return float(value)
+    if kind == "str":
+        if not isinstance(value, str):
+            raise InputError(source, f.name, f"expected a string, got {value!r}")
+        return value
+    raise InputError(source, f.name, f"unsupported value {value!r}")
+
+
+def _table(value: Any, source: str, name: str) -> dict[str, Any]:
+    if not isinstance(value, Mapping):
+        raise InputError(source, name, "expected a table")
+    for key, item in value.items():
+        if isinstance(item, float) and not math.isfinite(item):
+            raise InputError(source, f"{name}.{key}", "must be a finite number")
+    return dict(value)
+
+
+def _mutation(value: Any, source: str) -> MutationRates:
+    table = _table(value, source, "mutation")
+    known = {f.name: f for f in fields(MutationRates)}
+    out: dict[str, Any] = {}
+    for key, item in table.items():
+        if key not in known:
+            raise InputError(source, f"mutation.{key}",
+                             f"unknown mutation rate (known: {', '.join(known)})")
+        default = known[key].default
+        if isinstance(item, bool) or not isinstance(item, int | float):
+            raise InputError(source, f"mutation.{key}", f"expected a number, got {item!r}")
+        if not math.isfinite(item) or item < 0:
+            raise InputError(source, f"mutation.{key}", "must be a finite number >= 0")
+        out[key] = int(item) if isinstance(default, int) and float(item).is_integer() \
+            else float(item)
+    try:
+        return MutationRates(**out)
+    except (TypeError, ValueError) as err:
+        raise InputError(source, "mutation", str(err)) from None
+
+
+def _shaping(value: Any, source: str) -> tuple[ShapingStage, ...]:
+    if not isinstance(value, list):
+        raise InputError(source, "shaping", "expected an array of tables ([[shaping]])")
+    stages = []
+    for i, item in enumerate(value):
+        where = f"shaping[{i}]"
+        if not isinstance(item, Mapping):
+            raise InputError(source, where, "expected a table")
+        extra = set(item) - {"from_generation", "params"}
+        if extra:
+            raise InputError(source, f"{where}.{sorted(extra)[0]}",
+                             "unknown key (known: from_generation, params)")
+        start = item.get("from_generation", MISSING)
+        if start is MISSING:
+            raise InputError(source, f"{where}.from_generation", "missing")
+        if isinstance(start, bool) or not isinstance(start, int) or start < 0:
+            raise InputError(source, f"{where}.from_generation", "must be an integer >= 0")
+        params = _table(item.get("params", {}), source, f"{where}.params")
+        stages.append(ShapingStage(from_generation=start, params=params))
+    starts = [s.from_generation for s in stages]
+    if starts != sorted(set(starts)):
+        raise InputError(source, "shaping", "from_generation values must increase strictly")
+    return tuple(stages)
+
+
+def _check(s: EvolutionSettings, source: str) -> None:
+    def bad(name: str, reason: str) -> None:
+        raise InputError(source, name, reason)
+
+    if not s.task:
+        bad("task", "must name a task")
+    if s.population < 2:
+        bad("population", f"must be at least 2, got {s.population}")
+    if s.generations < 1:
+        bad("generations", f"must be at least 1, got {s.generations}")
+    if not 0 <= s.elite < s.population:
+        bad("elite", f"must be in [0, population), got {s.elite}")
+    if s.selection not in SELECTIONS:
+        bad("selection", f"must be one of {', '.join(SELECTIONS)}, got {s.selection!r}")
+    for name in ("crossover_rate", "graft_rate"):
+        if not 0.0 <= getattr(s, name) <= 1.0:
+            bad(name, f"must be in [0, 1], got {getattr(s, name)}")
+    if s.crossover_rate + s.graft_rate > 1.0:
+        bad("graft_rate", "crossover_rate + graft_rate must not exceed 1")
+    if not 0 <= s.seed < 2**63:
+        bad("seed", f"must be in [0, 2^63), got {s.seed}")
+    if s.workers is not None and s.workers < 1:
+        bad("workers", f"must be at least 1, got {s.workers}")
