@@ -93,6 +93,9 @@ def random_genome(rng: np.random.Generator, limits: MorphologyLimits = DEFAULT_L
         segments.append(seg)
         anchor = random_unit(rng)
         kind = str(rng.choice(names, p=weights / weights.sum()))
+        # The first edge always moves, so every creature has at least one muscle.
+        if not joints and kind == "fixed":
+            kind = "revolute"
         edges = [Joint(id=next_id, parent=parent.id, child=seg.id, type=kind, anchor=anchor,
                        orientation=tuple(float(x) for x in rng.uniform(-0.5, 0.5, 3)),
                        scale=float(rng.uniform(0.75, 1.0)))]
