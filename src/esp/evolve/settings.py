@@ -42,7 +42,8 @@ class EvolutionSettings:
     """Everything that decides the results of one evolution; see each field's help text
     (units included). `workers` alone never changes results, only speed."""
 
-    task: str = _opt("forward", "registered task to evolve for (see esp.tasks.registry)")
+    task: str = _opt("forward", "registered task to evolve for (see esp.tasks.registry)",
+                     cli=True)
     task_params: Mapping[str, Any] = _opt(dict, "task parameters (task defaults if omitted)")
     population: int = _opt(60, "individuals per generation", cli=True)
     generations: int = _opt(40, "generations to run, generation 0 included", cli=True)
@@ -186,6 +187,9 @@ def _mutation(value: Any, source: str) -> MutationRates:
             raise InputError(source, f"mutation.{key}", f"expected a number, got {item!r}")
         if not math.isfinite(item) or item < 0:
             raise InputError(source, f"mutation.{key}", "must be a finite number >= 0")
+        # Every rate is a probability except `scale` (a fraction of a parameter's range).
+        if key != "scale" and item > 1:
+            raise InputError(source, f"mutation.{key}", f"a probability must be <= 1, got {item}")
         out[key] = int(item) if isinstance(default, int) and float(item).is_integer() \
             else float(item)
     try:

@@ -69,8 +69,9 @@ class RunStore:
 
     # -- opening ---------------------------------------------------------------------
     @classmethod
-    def create(cls, folder: str | Path, settings: dict) -> RunStore:
-        """A new run in `folder` (created if missing; refused if it holds anything)."""
+    def create(cls, folder: str | Path, settings: dict, kind: str = "evolve") -> RunStore:
+        """A new run in `folder` (created if missing; refused if it holds anything).
+        kind: what made the run ("evolve"; the ESP runner uses its own), for `esp resume`."""
         folder = Path(folder)
         if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
             raise RunError(f"{folder}: folder exists and is not empty; choose another --out")
@@ -83,6 +84,7 @@ class RunStore:
                     conn.execute(statement)
             conn.executemany("INSERT INTO meta (key, value) VALUES (?, ?)", [
                 ("schema_version", str(SCHEMA_VERSION)),
+                ("kind", kind),
                 ("settings", _dumps(settings)),
             ])
         return cls(folder, conn, lock_fd)
@@ -123,6 +125,10 @@ class RunStore:
         self.close()
 
     # -- run and stages ----------------------------------------------------------------
+    def kind(self) -> str:
+        """What made the run ("evolve", or the ESP runner's kind)."""
+        return self._conn.execute("SELECT value FROM meta WHERE key = 'kind'").fetchone()[0]
+
     def settings(self) -> dict:
         """The resolved settings the run was created with."""
         row = self._conn.execute("SELECT value FROM meta WHERE key = 'settings'").fetchone()

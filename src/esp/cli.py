@@ -1,0 +1,268 @@
+"""The `esp` command line: evolve, resume, show, trace, export, bench.
+
+Every deliberate error (esp.errors.EspError) is printed as one line on stderr with exit
+status 2; Ctrl-C stops a run cleanly between database writes and says how to resume.
+The evolution flags are derived from EvolutionSettings, so each option is declared once.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import fields
+from pathlib import Path
+from typing import Any
+
+from esp.errors import EspError, InputError, RunError
+
+EXIT_ERROR = 2
+EXIT_INTERRUPTED = 130
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, like every other esp error
+        self.exit(EXIT_ERROR, f"{self.prog}: error: {message}\n")
+
+
+def _number(text: str) -> int | float:
+    try:
+        return int(text)
+    except ValueError:
+        return float(text)
+
+
+def _param(text: str) -> tuple[str, Any]:
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
+    try:
+        return key, _number(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{key}: expected a number, got {value!r}") from None
+
+
+def _add_setting_flags(p: argparse.ArgumentParser) -> None:
+    from esp.evolve.settings import SELECTIONS, option_fields
+    from esp.genome.mutate import MutationRates
+
+    kinds = {"int": int, "float": float, "str": str}
+    for f in option_fields():
+        kind = kinds[f.type.replace(" | None", "")]
+        extra = {"choices": SELECTIONS} if f.name == "selection" else {}
+        # SUPPRESS: only flags actually given override the settings file.
+        p.add_argument(f"--{f.name.replace('_', '-')}", dest=f.name, type=kind,
+                       default=argparse.SUPPRESS, help=f.metadata["help"], **extra)
+    for f in fields(MutationRates):
+        p.add_argument(f"--mutation-{f.name.replace('_', '-')}", dest=f"mutation.{f.name}",
+                       type=float, default=argparse.SUPPRESS,
+                       help=f"mutation rate '{f.name}' (default {f.default})")
+    p.add_argument("--param", dest="params", type=_param, action="append", default=[],
+                   metavar="KEY=VALUE", help="task parameter (repeatable)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="esp", description="Evolved virtual creatures in MuJoCo.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("evolve", help="evolve creatures for a task into a new run folder")
+    p.add_argument("--out", type=Path, help="run folder (default: runs/<task>-<time>)")
+    p.add_argument("--settings", type=Path, help="settings TOML file (flags override it)")
+    _add_setting_flags(p)
+
+    p = sub.add_parser("resume", help="continue an interrupted run")
+    p.add_argument("run", type=Path)
+    p.add_argument("--workers", type=int, help="worker processes (default: as the run)")
+
+    p = sub.add_parser("show", help="summarise a run and write RUN/fitness.png")
+    p.add_argument("run", type=Path)
+
+    p = sub.add_parser("trace", help="record one evaluation of a genome as trace JSON")
+    p.add_argument("genome", type=Path)
+    p.add_argument("--task", default="forward")
+    p.add_argument("--param", dest="params", type=_param, action="append", default=[],
+                   metavar="KEY=VALUE", help="task parameter (repeatable)")
+    p.add_argument("--out", type=Path, default=Path("trace.json"))
+
+    p = sub.add_parser("export", help="write a genome's creature as MJCF")
+    p.add_argument("genome", type=Path)
+    p.add_argument("--mjcf", type=Path, required=True, help="output .xml file")
+
+    p = sub.add_parser("bench", help="measure step cost and evaluations per second")
+    p.add_argument("--json", action="store_true", help="print the figures as JSON")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    handler = {"evolve": cmd_evolve, "resume": cmd_resume, "show": cmd_show,
+               "trace": cmd_trace, "export": cmd_export, "bench": cmd_bench}[args.command]
+    try:
+        return handler(args)
+    except EspError as err:
+        print(f"esp: error: {err}", file=sys.stderr)
+        return EXIT_ERROR
+
+
+# -- evolve / resume -----------------------------------------------------------------------
+def resolve_settings(args: argparse.Namespace):
+    """Settings from the file (if any) with command-line flags on top."""
+    from esp.evolve.settings import EvolutionSettings, load_settings, with_overrides
+
+    base = load_settings(args.settings) if args.settings else EvolutionSettings()
+    overrides: dict[str, Any] = {}
+    mutation: dict[str, Any] = {}
+    for key, value in vars(args).items():
+        if key.startswith("mutation."):
+            mutation[key.split(".", 1)[1]] = value
+        elif key in {f.name for f in fields(EvolutionSettings)}:
+            overrides[key] = value
+    if mutation:
+        overrides["mutation"] = {**{f.name: getattr(base.mutation, f.name)
+                                    for f in fields(base.mutation)}, **mutation}
+    if args.params:
+        overrides["task_params"] = {**base.task_params, **dict(args.params)}
+    return with_overrides(base, overrides, "<argument>")
+
+
+def cmd_evolve(args: argparse.Namespace) -> int:
+    from esp.evolve.loop import check_task
+    from esp.evolve.settings import settings_to_dict
+    from esp.store.db import RunStore
+
+    settings = resolve_settings(args)
+    check_task(settings, str(args.settings or "<argument>"))
+    out = args.out or Path("runs") / f"{settings.task}-{time.strftime('%Y%m%d-%H%M%S')}"
+    store = RunStore.create(out, settings_to_dict(settings))
+    return _run(store, settings)
+
+
+def cmd_resume(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from esp.evolve.settings import settings_from_dict
+    from esp.store.db import RunStore
+
+    store = RunStore.open(args.run, write=True)
+    try:
+        if store.kind() != "evolve":
+            raise RunError(f"{args.run}: a '{store.kind()}' run; `esp resume` continues "
+                           "plain evolution runs")
+        settings = settings_from_dict(store.settings(), str(args.run / "run.db"))
+        if args.workers is not None:
+            if args.workers < 1:
+                raise InputError("<argument>", "workers", "must be at least 1")
+            settings = replace(settings, workers=args.workers)
+    except BaseException:
+        store.close()
+        raise
+    return _run(store, settings)
+
+
+def _run(store, settings) -> int:
+    from esp.evolve.executors import make_executor
+    from esp.evolve.loop import evolve
+    from esp.genome.codec import genome_from_dict, save_genome
+    from esp.progress import Progress
+
+    folder = store.folder
+    executor = None
+    progress = Progress(settings.generations)
+    try:
+        executor = make_executor(settings.workers)
+        result = evolve(settings, executor=executor, store=store,
+                        on_generation=progress.update)
+        progress.close()
+        champion = folder / "champion.json"
+        save_genome(genome_from_dict(result.champion.genome, str(champion)), champion)
+    except KeyboardInterrupt:
+        progress.close()
+        print(f"esp: interrupted; the run keeps every finished generation. "
+              f"Continue with: esp resume {folder}", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    finally:
+        if executor is not None:
+            executor.close()
+        store.close()
+    how = " (target reached)" if result.reached_target else ""
+    print(f"champion fitness {result.champion.fitness:.6g} from generation "
+          f"{result.champion_generation}{how}; genome written to {champion}")
+    return 0
+
+
+# -- show ------------------------------------------------------------------------------------
+def cmd_show(args: argparse.Namespace) -> int:
+    from esp.plot import write_fitness_png
+    from esp.store.db import RunStore
+
+    with RunStore.open(args.run, write=False) as store:
+        settings = store.settings()
+        print(f"run {args.run} ({store.kind()})")
+        for key, value in settings.items():
+            print(f"  {key} = {json.dumps(value)}")
+        plotted = None
+        for stage in store.stages():
+            history = store.generations(stage["id"])
+            total = stage["settings"].get("generations", "?")
+            state = "finished" if stage["finished"] else "open"
+            print(f"stage {stage['name']}: {len(history)}/{total} generations ({state})")
+            print("  gen        best        mean      median   diversity  failures")
+            for h in history:
+                print(f"  {h.generation:3d} {h.best:11.5g} {h.mean:11.5g} {h.median:11.5g} "
+                      f"{h.diversity:11.4g} {h.failures:9d}")
+            found = store.champion(stage["id"])
+            if found is not None:
+                gen, champ = found
+                print(f"  champion: fitness {champ.fitness:.6g}, generation {gen}, "
+                      f"individual {champ.index}")
+            plotted = history or plotted
+    if not plotted:
+        raise RunError(f"{args.run}: no generation recorded yet")
+    png = args.run / "fitness.png"
+    write_fitness_png(png, [h.best for h in plotted], [h.mean for h in plotted])
+    print(f"fitness plot written to {png}")
+    return 0
+
+
+# -- trace / export / bench -----------------------------------------------------------------
+def cmd_trace(args: argparse.Namespace) -> int:
+    from esp.genome.codec import load_genome
+    from esp.sim.trace import record_trace, save_trace
+    from esp.tasks.registry import get_task
+
+    genome = load_genome(args.genome)
+    get_task(args.task).parse_params(dict(args.params), "<argument>")
+    trace = record_trace(genome, task=args.task, params=dict(args.params))
+    save_trace(trace, args.out)
+    print(f"trace written to {args.out}")
+    return 0
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    from esp.body.express import express
+    from esp.body.mjcf import export_mjcf
+    from esp.genome.codec import load_genome
+    from esp.sim.world import Scene
+
+    genome = load_genome(args.genome)
+    export_mjcf(express(genome), Scene(), args.mjcf)
+    print(f"MJCF written to {args.mjcf}")
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from esp.bench import run_bench
+
+    figures = run_bench()
+    if args.json:
+        print(json.dumps(figures, indent=2, sort_keys=True))
+    else:
+        for key, value in figures.items():
+            print(f"{key}: {value}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
