@@ -66,7 +66,8 @@ def _arg(x: tuple[float, ...], i: int) -> float:
 
 
 def _sinusoidal(x, p, s, t, dt):
-    return clip(0.5 + 0.5 * p["amplitude"] * math.sin(2.0 * math.pi * (p["frequency"] * t + p["phase"])))
+    angle = 2.0 * math.pi * (p["frequency"] * t + p["phase"])
+    return clip(0.5 + 0.5 * p["amplitude"] * math.sin(angle))
 
 
 def _divide(x, p, s, t, dt):

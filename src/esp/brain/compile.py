@@ -1,0 +1,158 @@
+"""Brain compilation: a genome's brain graph as flat arrays (paper sections 2.3, 3.2, 3.3).
+
+The result, `BrainSpec`, is stateless data: node type codes, parameters, inputs in CSR
+form, delay buffer layout, which phenotype sensor or muscle each special node is bound
+to, and the pandemonium groups as lists of sigma nodes. Both the plain-Python reference
+brain (esp.brain.reference) and the native loop (esp/sim/native/loop.c) read it; the
+brain's state lives in the rollout.
+
+Bindings are by plan order: muscle-length and muscle nodes hold the index `j` of their
+muscle in `muscle_refs` (tendon and actuator `muscle{j}`), photoreceptor nodes the index
+`k` of their receptor in `receptor_refs` (site `eye{k}`). A special node whose `Ref` has
+no phenotype gets -1: it reads 0 or drives nothing.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from esp.brain.nodes import NODE_TYPES
+from esp.errors import InputError
+from esp.genome.types import Genome, Ref
+
+MAX_PARAMS = 4
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
+@dataclass(frozen=True, kw_only=True)
+class BrainSpec:
+    """A compiled brain. n = number of nodes, in genome order.
+
+    node_ids: int64 [n] genome node id of each row.
+    types: int32 [n] esp.brain.nodes type codes.
+    params: float64 [n, 4] parameters in the table's order for that type (unused: 0).
+    input_start: int32 [n + 1], input_index: int32 [total]: node i reads rows
+      input_index[input_start[i]:input_start[i + 1]], in wire order; -1 (a wire from a
+      node that does not exist) reads 0.
+    delay_offset / delay_length: int32 [n] slice of the shared delay buffer (length 0 for
+      every type but delay).
+    sensor_index: int32 [n] muscle index j (muscle_length) or receptor index k
+      (photoreceptor); -1 otherwise or when unbound.
+    effector_index: int32 [n] muscle index j for muscle nodes; -1 otherwise.
+    group_start: int32 [g + 1], group_member: int32 [...]: per pandemonium group the rows
+      of its skills' sigma nodes, in the group's listed order (-1: sigma node missing).
+    group_skills: per group, the skill names in the same order.
+    n_muscles / n_receptors: phenotype counts the bindings index into.
+    """
+
+    node_ids: np.ndarray
+    types: np.ndarray
+    params: np.ndarray
+    input_start: np.ndarray
+    input_index: np.ndarray
+    delay_offset: np.ndarray
+    delay_length: np.ndarray
+    sensor_index: np.ndarray
+    effector_index: np.ndarray
+    group_start: np.ndarray
+    group_member: np.ndarray
+    group_skills: tuple[tuple[str, ...], ...]
+    n_muscles: int
+    n_receptors: int
+
+    @property
+    def n_nodes(self) -> int:
+        return int(self.types.shape[0])
+
+    @property
+    def n_groups(self) -> int:
+        return len(self.group_skills)
+
+    @property
+    def delay_total(self) -> int:
+        return int(self.delay_length.sum())
+
+    def row(self, node_id: int) -> int:
+        """Row of the node with this genome id (KeyError if absent)."""
+        hits = np.flatnonzero(self.node_ids == node_id)
+        if hits.size == 0:
+            raise KeyError(f"no brain node with id {node_id}")
+        return int(hits[0])
+
+
+def compile_brain(
+    genome: Genome, muscle_refs: Sequence[Ref], receptor_refs: Sequence[Ref]
+) -> BrainSpec:
+    """Flatten `genome.brain`; bind special nodes to phenotype muscles and receptors."""
+    nodes = genome.brain
+    n = len(nodes)
+    row_of = {node.id: i for i, node in enumerate(nodes)}
+    muscle_of = {ref: j for j, ref in enumerate(muscle_refs)}
+    receptor_of = {ref: k for k, ref in enumerate(receptor_refs)}
+
+    types = np.zeros(n, np.int32)
+    params = np.zeros((n, MAX_PARAMS), np.float64)
+    input_start = np.zeros(n + 1, np.int32)
+    inputs: list[int] = []
+    delay_offset = np.zeros(n, np.int32)
+    delay_length = np.zeros(n, np.int32)
+    sensor_index = np.full(n, -1, np.int32)
+    effector_index = np.full(n, -1, np.int32)
+    delay_used = 0
+    for i, node in enumerate(nodes):
+        ntype = NODE_TYPES.get(node.type)
+        if ntype is None:
+            raise InputError("<genome>", f"brain[{i}].type", f"unknown node type {node.type!r}")
+        types[i] = ntype.code
+        for k, (name, spec) in enumerate(ntype.params.items()):
+            value = float(node.params.get(name, spec.default))
+            # integer parameters are stored rounded so every reader sees the same number
+            params[i, k] = float(round(value)) if spec.integer else value
+        inputs.extend(row_of.get(src, -1) for src in node.inputs)
+        input_start[i + 1] = len(inputs)
+        if node.type == "delay":
+            steps = max(1, int(params[i, 0]))
+            params[i, 0] = float(steps)
+            delay_offset[i] = delay_used
+            delay_length[i] = steps
+            delay_used += steps
+        if node.ref is not None:
+            if node.type in ("muscle", "muscle_length"):
+                j = muscle_of.get(node.ref, -1)
+                if node.type == "muscle":
+                    effector_index[i] = j
+                else:
+                    sensor_index[i] = j
+            elif node.type == "photoreceptor":
+                sensor_index[i] = receptor_of.get(node.ref, -1)
+
+    sigma_of = {s.name: row_of.get(s.sigma, -1) for s in genome.skills}
+    group_start = np.zeros(len(genome.pandemonium) + 1, np.int32)
+    members: list[int] = []
+    for g, group in enumerate(genome.pandemonium):
+        members.extend(sigma_of.get(name, -1) for name in group)
+        group_start[g + 1] = len(members)
+
+    return BrainSpec(
+        node_ids=_frozen(np.array([node.id for node in nodes], np.int64)),
+        types=_frozen(types),
+        params=_frozen(params),
+        input_start=_frozen(input_start),
+        input_index=_frozen(np.array(inputs, np.int32)),
+        delay_offset=_frozen(delay_offset),
+        delay_length=_frozen(delay_length),
+        sensor_index=_frozen(sensor_index),
+        effector_index=_frozen(effector_index),
+        group_start=_frozen(group_start),
+        group_member=_frozen(np.array(members, np.int32)),
+        group_skills=tuple(tuple(g) for g in genome.pandemonium),
+        n_muscles=len(muscle_refs),
+        n_receptors=len(receptor_refs),
+    )

@@ -1,0 +1,233 @@
+"""The closed-loop rollout (paper section 2: sensors -> brain -> muscles -> physics).
+
+Per physics step n (brain time n * timestep), in this order:
+1. `mj_step1`: kinematics and velocities of the current state;
+2. speed check: the fastest creature segment over `speed_cap` ends the rollout;
+3. sensors (esp.sim.sensors) -> one brain step (esp.brain.reference) -> muscle controls;
+4. `mj_step2`: forces and integration;
+5. creature-floor normal contact force; after `settle` s: muscle work
+   sum |actuator force * tendon velocity| * dt, top segment speed, top floor force; the
+   creature's centre of mass when measurement starts is `settled_com`;
+6. every `record_every` steps a frame (state of step 1, signals and outputs of step 3);
+7. a non-finite qpos/qvel or any MuJoCo warning ends the rollout.
+Failures are data: `RolloutResult.failure` names the reason and `failure_step` the step.
+MuJoCo's auto-reset is disabled so a diverging creature is never silently restarted.
+
+Two backends run this same loop: "native" (esp/sim/native/loop.c, the fast path) and
+"python" (the reference); they are bit-identical. Light paths are applied between chunks
+of about 0.1 s, identically for both. Several scenarios may reuse one built model: every
+call resets its own MjData.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from esp.body.physics import DEFAULT_PHYSICS, PhysicsSettings
+from esp.brain.compile import BrainSpec
+from esp.sim.native import pyloop as loop_py
+from esp.sim.world import Scene
+
+LightPath = Sequence[tuple[float, Sequence[float]]]
+CHUNK_SECONDS = 0.1
+
+
+@dataclass(frozen=True, kw_only=True)
+class ModelIndex:
+    """The MuJoCo ids a rollout needs, in plan order (docs/architecture.md names).
+
+    muscle_rest: rest length in m of each muscle (the muscle-length signal's scale).
+    light_bodies: body id of each mocap light; light_mocap: its mocap index.
+    falloff: light falloff distance in m; speed_cap: segment speed limit in m/s.
+    """
+
+    model: mujoco.MjModel
+    segment_bodies: np.ndarray
+    tendons: np.ndarray
+    actuators: np.ndarray
+    muscle_rest: np.ndarray
+    receptor_sites: np.ndarray
+    receptor_bodies: np.ndarray
+    light_bodies: np.ndarray
+    light_mocap: np.ndarray
+    floor_geom: int
+    falloff: float
+    speed_cap: float
+
+
+def index_by_names(
+    model: mujoco.MjModel,
+    muscle_rest: Sequence[float] | None = None,
+    physics: PhysicsSettings = DEFAULT_PHYSICS,
+) -> ModelIndex:
+    """Index any model that follows the names in docs/architecture.md (seg{i}, muscle{j},
+    eye{k}, light{l}, floor). Without `muscle_rest` the tendon lengths at qpos0 are used."""
+
+    def run(kind: mujoco.mjtObj, prefix: str) -> np.ndarray:
+        ids = []
+        while (i := mujoco.mj_name2id(model, kind, f"{prefix}{len(ids)}")) >= 0:
+            ids.append(i)
+        return np.array(ids, np.int32)
+
+    obj = mujoco.mjtObj
+    tendons = run(obj.mjOBJ_TENDON, "muscle")
+    sites = run(obj.mjOBJ_SITE, "eye")
+    lights = run(obj.mjOBJ_BODY, "light")
+    rest = model.tendon_length0[tendons] if muscle_rest is None else muscle_rest
+    return ModelIndex(
+        model=model,
+        segment_bodies=run(obj.mjOBJ_BODY, "seg"),
+        tendons=tendons,
+        actuators=run(obj.mjOBJ_ACTUATOR, "muscle"),
+        muscle_rest=np.array(rest, np.float64),
+        receptor_sites=sites,
+        receptor_bodies=model.site_bodyid[sites].astype(np.int32),
+        light_bodies=lights,
+        light_mocap=model.body_mocapid[lights].astype(np.int32),
+        floor_geom=mujoco.mj_name2id(model, obj.mjOBJ_GEOM, "floor"),
+        falloff=physics.light_falloff,
+        speed_cap=physics.speed_cap,
+    )
+
+
+def model_index(built) -> ModelIndex:
+    """A ModelIndex from an esp.body.mjcf.BuiltModel (or a ModelIndex itself)."""
+    if isinstance(built, ModelIndex):
+        return built
+    return index_by_names(built.model, [m.rest_length for m in built.plan.muscles],
+                          built.physics)
+
+
+@dataclass(frozen=True, kw_only=True)
+class RolloutConfig:
+    """duration: measured time in s after settling; settle: s the brain and physics run
+    before measurement starts; record_every: steps between frames; drive: brain node id
+    -> value held every step (e.g. a skill's sigma node); light_paths: per light, None or
+    (t, position) waypoints linearly interpolated in brain time (held beyond the ends)."""
+
+    duration: float
+    settle: float = 0.5
+    record_every: int = 10
+    drive: Mapping[int, float] = field(default_factory=dict)
+    light_paths: Sequence[LightPath | None] | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
+class RolloutResult:
+    """Recorded frames (F frames, S segments, M muscles, R receptors, N nodes, G groups,
+    L lights) and measurements. Positions in m, world frame; quaternions w, x, y, z."""
+
+    times: np.ndarray  # [F]
+    xpos: np.ndarray  # [F, S, 3] every segment body's position
+    xquat: np.ndarray  # [F, S, 4]
+    com: np.ndarray  # [F, 3] creature centre of mass
+    controls: np.ndarray  # [F, M] muscle activations
+    muscle_signals: np.ndarray  # [F, M] muscle-length sensor values
+    receptor_signals: np.ndarray  # [F, R] photoreceptor sensor values
+    outputs: np.ndarray  # [F, N] every brain node's output
+    winners: np.ndarray  # [F, G] winning member per pandemonium group, -1 none
+    light_positions: np.ndarray  # [F, L, 3]
+    floor_force: np.ndarray  # [F, S] normal force of each segment on the floor, N
+    floor_total: np.ndarray  # [F]
+    muscle_work: float  # J, summed after settling
+    max_speed: float  # m/s, fastest segment after settling
+    max_floor_force: float  # N, largest creature-floor normal force after settling
+    settled_com: np.ndarray  # [3] centre of mass when measurement started
+    steps: int  # physics steps completed
+    timestep: float
+    failure: str | None = None
+    failure_step: int | None = None
+
+    @property
+    def root_pos(self) -> np.ndarray:
+        return self.xpos[:, 0]
+
+    @property
+    def root_quat(self) -> np.ndarray:
+        return self.xquat[:, 0]
+
+
+def light_position(path: LightPath, t: float) -> np.ndarray:
+    """Linear interpolation of (t, position) waypoints at time t."""
+    times = [float(w[0]) for w in path]
+    points = np.array([w[1] for w in path], np.float64)
+    return np.array([np.interp(t, times, points[:, i]) for i in range(3)])
+
+
+def _failure_text(code: int, index: int, value: float, step: int, dt: float) -> str:
+    when = f"at step {step} (t = {step * dt:.3f} s)"
+    if code == loop_py.FAIL_NONFINITE:
+        return f"non-finite state {when}"
+    if code == loop_py.FAIL_WARNING:
+        name = mujoco.mjtWarning(index).name
+        return f"MuJoCo warning {name} {when}"
+    if code == loop_py.FAIL_SPEED:
+        return f"speed cap: segment {index} moved at {value:.3g} m/s {when}"
+    return f"unknown brain node type {when}"
+
+
+def rollout(
+    built,
+    brain: BrainSpec,
+    scene: Scene | None,
+    config: RolloutConfig,
+    backend: str = "native",
+    data: mujoco.MjData | None = None,
+) -> RolloutResult:
+    """Run one scenario; `built` is a BuiltModel or a ModelIndex. Never raises for physics
+    failures. `data` (optional) is reused and reset, so scenarios can share one MjData."""
+    index = model_index(built)
+    m = index.model
+    # divergence must be reported, never silently reset
+    m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
+    d = mujoco.MjData(m) if data is None else data
+    mujoco.mj_resetData(m, d)
+    lights = scene.lights if scene is not None else ()
+    if len(lights) != len(index.light_bodies):
+        raise ValueError(f"scene has {len(lights)} lights, model has {len(index.light_bodies)}")
+    for light, mocap in zip(lights, index.light_mocap, strict=True):
+        d.mocap_pos[mocap] = light.position
+    overrides = {brain.row(node_id): float(v) for node_id, v in config.drive.items()}
+    dt = float(m.opt.timestep)
+    settle_steps = int(round(config.settle / dt))
+    total = settle_steps + int(round(config.duration / dt))
+    state = loop_py.LoopState(index, brain, [lt.strength for lt in lights], overrides,
+                              settle_steps, config.record_every, total)
+    paths = config.light_paths or ()
+    run = loop_py.resolve_backend(backend)
+    chunk = max(1, int(round(CHUNK_SECONDS / dt))) if any(p for p in paths) else total
+    n = 0
+    while n < total and state.fail_code == 0:
+        for path, mocap in zip(paths, index.light_mocap, strict=False):
+            if path:
+                d.mocap_pos[mocap] = light_position(path, n * dt)
+        k = min(chunk, total - n)
+        n += run(state, m, d, n, k)
+    return _result(state, n, dt)
+
+
+def _result(state: loop_py.LoopState, steps: int, dt: float) -> RolloutResult:
+    f = state.n_frames
+    r = state.rec
+    failure = None
+    fail_step = None
+    if state.fail_code:
+        fail_step = state.fail_step
+        failure = _failure_text(state.fail_code, state.fail_index, state.fail_value,
+                                fail_step, dt)
+    return RolloutResult(
+        times=r["time"][:f], xpos=r["xpos"][:f], xquat=r["xquat"][:f], com=r["com"][:f],
+        controls=r["ctrl"][:f], muscle_signals=r["muscle"][:f],
+        receptor_signals=r["receptor"][:f], outputs=r["out"][:f], winners=r["winner"][:f],
+        light_positions=r["light"][:f], floor_force=r["floor"][:f],
+        floor_total=r["floor_total"][:f],
+        muscle_work=float(state.acc[loop_py.ACC_WORK]),
+        max_speed=float(state.acc[loop_py.ACC_MAXSPEED]),
+        max_floor_force=float(state.acc[loop_py.ACC_MAXFLOOR]),
+        settled_com=state.acc[loop_py.ACC_COM : loop_py.ACC_COM + 3].copy(),
+        steps=steps, timestep=dt, failure=failure, failure_step=fail_step,
+    )
