@@ -1,0 +1,85 @@
+"""Evolution settings: TOML loading, clear errors, round trip, shaping schedule."""
+
+import pytest
+
+from esp.errors import InputError
+from esp.evolve.settings import (
+    EvolutionSettings,
+    load_settings,
+    settings_from_dict,
+    settings_to_dict,
+    with_overrides,
+)
+
+
+def write(tmp_path, text):
+    path = tmp_path / "settings.toml"
+    path.write_text(text)
+    return path
+
+
+def test_toml_file_sets_every_kind_of_option(tmp_path):
+    path = write(tmp_path, """
+population = 12
+selection = "proportional"
+target_fitness = 0.8
+task_params = { duration = 2.0 }
+[mutation]
+add_node = 0.3
+[[shaping]]
+from_generation = 5
+params = { duration = 4.0 }
+""")
+    s = load_settings(path)
+    assert s.population == 12 and s.selection == "proportional"
+    assert s.target_fitness == 0.8
+    assert s.mutation.add_node == 0.3
+    assert s.params_at(4) == {"duration": 2.0}
+    assert s.params_at(5) == {"duration": 4.0}
+
+
+def test_round_trip_through_dict_is_exact():
+    s = settings_from_dict({"population": 9, "seed": 7, "target_fitness": 0.5,
+                            "shaping": [{"from_generation": 2, "params": {"step": 0.1}}]})
+    assert settings_from_dict(settings_to_dict(s)) == s
+
+
+@pytest.mark.parametrize("text, field, reason", [
+    ("populaton = 5", "populaton", "unknown setting"),
+    ("population = 'ten'", "population", "expected an integer"),
+    ("population = true", "population", "boolean"),
+    ("population = 1", "population", "at least 2"),
+    ("elite = 500", "elite", "[0, population)"),
+    ("selection = 'tournament'", "selection", "must be one of"),
+    ("crossover_rate = 1.5", "crossover_rate", "[0, 1]"),
+    ("target_fitness = nan", "target_fitness", "finite"),
+    ("[mutation]\nadd_nod = 0.1", "mutation.add_nod", "unknown mutation rate"),
+    ("[mutation]\nadd_node = 2.0", "mutation.add_node", "probability"),
+    ("[[shaping]]\nparams = {}", "shaping[0].from_generation", "missing"),
+    ("[[shaping]]\nfrom_generation = 3\n[[shaping]]\nfrom_generation = 1",
+     "shaping", "increase"),
+])
+def test_bad_settings_name_file_field_and_reason(tmp_path, text, field, reason):
+    path = write(tmp_path, text)
+    with pytest.raises(InputError) as err:
+        load_settings(path)
+    assert err.value.source == str(path)
+    assert err.value.field == field
+    assert reason in err.value.reason
+
+
+def test_broken_toml_is_an_input_error(tmp_path):
+    path = write(tmp_path, "population = [")
+    with pytest.raises(InputError, match="not valid TOML"):
+        load_settings(path)
+
+
+def test_overrides_win_over_file_values(tmp_path):
+    path = write(tmp_path, "population = 12\nseed = 3")
+    s = with_overrides(load_settings(path), {"population": 20})
+    assert (s.population, s.seed) == (20, 3)
+
+
+def test_defaults_are_valid():
+    s = EvolutionSettings()
+    assert settings_from_dict(settings_to_dict(s)) == s
