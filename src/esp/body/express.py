@@ -321,17 +321,18 @@ def _lowest_point(segments: list[SegmentPlan]) -> float:
 
 def _body_length(segments: list[SegmentPlan], directions: int = 36) -> float:
     """Largest width of the body's horizontal projection over evenly spaced headings."""
-    best = 0.0
-    for k in range(directions):
-        ang = math.pi * k / directions
-        u = np.array([math.cos(ang), math.sin(ang), 0.0])
-        hi = max(
-            np.dot(s.position, u) + shapes.extent_along(s.shape, s.size, s.rotation_matrix.T @ u)
-            for s in segments
-        )
-        lo = min(
-            np.dot(s.position, u) - shapes.extent_along(s.shape, s.size, s.rotation_matrix.T @ u)
-            for s in segments
-        )
-        best = max(best, hi - lo)
-    return float(best)
+    ang = np.pi * np.arange(directions) / directions
+    u = np.stack([np.cos(ang), np.sin(ang), np.zeros(directions)], axis=1)  # (H, 3)
+    centres = np.array([s.position for s in segments]) @ u.T  # (N, H)
+    extents = np.empty_like(centres)
+    for i, s in enumerate(segments):
+        local = u @ s.rotation_matrix  # rows: R^T u for every heading
+        size = np.asarray(s.size)
+        if s.shape == "box":
+            extents[i] = np.abs(local) @ size
+        elif s.shape == "capsule":
+            extents[i] = size[0] + size[1] * np.abs(local[:, 2])
+        else:
+            extents[i] = size[0]
+    width = (centres + extents).max(axis=0) - (centres - extents).min(axis=0)
+    return float(width.max())
