@@ -204,3 +204,12 @@ def test_garbage_collection_drops_unreachable_parts_and_sync_restores_special_no
     assert in_sync(synced)
     assert sum(n.type == "muscle" for n in synced.brain) == sum(
         n.type == "muscle" for n in g.brain)
+
+
+def test_documented_example_is_a_valid_synced_genome():
+    from pathlib import Path
+
+    text = (Path(__file__).parents[2] / "docs" / "genome.md").read_text()
+    example = text.split("```json\n", 1)[1].split("```", 1)[0]
+    g = loads(example, "docs/genome.md")
+    assert in_sync(g) and len(g.brain) == 4
