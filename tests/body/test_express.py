@@ -100,7 +100,7 @@ def test_reflected_joint_anchor_and_axis_are_mirrored():
 def test_scale_compounds_down_the_tree_and_is_clamped():
     limits = MorphologyLimits(half_size=(0.03, 0.4))
     g = Genome(root=1, segments=(sphere(1, 0.1, limit=5),), joints=(edge(2, 1, 1, scale=0.6),))
-    radii = [s.size[0] for s in express(g, limits).segments]
+    radii = [s.size[0] for s in express(g, limits=limits).segments]
     expected = [max(0.1 * 0.6**k, 0.03) for k in range(5)]
     assert np.allclose(radii, expected)
     assert radii[-1] == 0.03  # 0.1 * 0.6^4 = 0.013 is clamped
@@ -112,7 +112,7 @@ def test_over_the_segment_cap_is_an_expression_error():
     with pytest.raises(ExpressionError, match="cap"):
         express(g, max_segments=3)
     with pytest.raises(ExpressionError):
-        express(g, MorphologyLimits(max_segments=2))
+        express(g, limits=MorphologyLimits(max_segments=2))
 
 
 @pytest.mark.parametrize("joint_type", ["prismatic", "cylindrical"])

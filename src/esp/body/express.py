@@ -159,11 +159,16 @@ def _t(v) -> Vec3:
 
 
 def express(
-    genome: Genome, limits: MorphologyLimits = DEFAULT_LIMITS, max_segments: int | None = None
+    genome: Genome,
+    max_segments: int | None = None,
+    *,
+    limits: MorphologyLimits = DEFAULT_LIMITS,
 ) -> BodyPlan:
     """The body plan of `genome`; ExpressionError if it cannot become a creature.
 
-    max_segments overrides `limits.max_segments` (the expansion cap).
+    max_segments: the expansion cap (default `limits.max_segments`, i.e.
+    esp.genome.expand.DEFAULT_MAX_SEGMENTS). limits: size range compounded sizes are
+    clamped to.
     """
     cap = limits.max_segments if max_segments is None else max_segments
     instances = expand(genome, cap)
