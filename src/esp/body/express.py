@@ -11,7 +11,9 @@ Reflection mirrors a child branch across the parent's local y = 0 plane. Mirrori
 makes the gene frame improper, so each segment keeps a proper rotation `R` plus an axis
 flip `D` (diagonal +-1) with gene frame = R D: every gene coordinate (anchor, muscle
 point, receptor direction, joint axis) is multiplied by D before use. All three shapes
-are symmetric under axis flips, so the mirrored geometry is exact.
+are symmetric under axis flips, so the mirrored geometry is exact. A muscle on a reflected
+edge has its parent end mirrored too, so a reflected edge's muscles mirror the plain
+edge's.
 
 No MuJoCo model is built here (only its math helpers are used); esp.body.mjcf turns the
 plan into a model.
