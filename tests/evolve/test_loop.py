@@ -1,0 +1,115 @@
+"""The generational loop with the real forward task: elitism, shaping, early stop, seed
+genomes, identical results on every executor, and resume equal to an uninterrupted run."""
+
+import sqlite3
+
+import numpy as np
+
+from esp.evolve.executors import ProcessExecutor, SerialExecutor
+from esp.evolve.loop import evolve
+from esp.evolve.population import Variation, diversity
+from esp.evolve.settings import EvolutionSettings, ShapingStage
+from esp.store.db import RunStore
+
+SETTINGS = EvolutionSettings(population=6, generations=3, elite=2, seed=5,
+                             task_params={"duration": 0.5}, crossover_rate=0.3,
+                             graft_rate=0.2)
+
+
+def results(folder):
+    """Everything a run decided (timings left out), as stored."""
+    conn = sqlite3.connect(folder / "run.db")
+    try:
+        inds = conn.execute("SELECT generation, idx, genome, fitness, failure, origin, "
+                            "parents, evaluated FROM individuals ORDER BY generation, idx"
+                            ).fetchall()
+        gens = conn.execute("SELECT generation, task_params, best, mean, median, diversity, "
+                            "failures, evaluations FROM generations ORDER BY generation"
+                            ).fetchall()
+        champ = conn.execute("SELECT generation, idx, genome, fitness FROM champions"
+                             ).fetchall()
+    finally:
+        conn.close()
+    return inds, gens, champ
+
+
+def run_into(folder, executor, settings=SETTINGS, **kw):
+    with RunStore.create(folder, {}) as store:
+        return evolve(settings, executor=executor, store=store, **kw)
+
+
+def test_elites_are_kept_unchanged_with_their_fitness(tmp_path):
+    result = run_into(tmp_path / "run", SerialExecutor())
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        for g in range(1, 3):
+            before = store.individuals(1, g - 1)
+            now = store.individuals(1, g)
+            ranked = sorted(before, key=lambda r: (-r.fitness, r.index))[:2]
+            for kept, best in zip(now[:2], ranked, strict=True):
+                assert kept.origin == "elite" and kept.parents == (best.index,)
+                assert kept.genome == best.genome and kept.fitness == best.fitness
+                assert not kept.evaluated
+            assert all(r.evaluated and r.origin != "elite" for r in now[2:])
+    bests = [h.best for h in result.history]
+    assert bests == sorted(bests)
+    assert result.champion.fitness == bests[-1]
+
+
+def test_shaping_change_re_evaluates_elites(tmp_path):
+    shaped = EvolutionSettings(**{**SETTINGS.__dict__, "shaping": (
+        ShapingStage(from_generation=1, params={"duration": 0.6}),)})
+    result = run_into(tmp_path / "run", SerialExecutor(), shaped)
+    assert [h.task_params["duration"] for h in result.history] == [0.5, 0.6, 0.6]
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        assert all(r.evaluated for r in store.individuals(1, 1))
+        assert not any(r.evaluated for r in store.individuals(1, 2)[:2])
+    assert [h.evaluations for h in result.history] == [6, 6, 4]
+
+
+def test_target_fitness_stops_the_stage_early(tmp_path):
+    easy = EvolutionSettings(**{**SETTINGS.__dict__, "target_fitness": 0.0})
+    result = run_into(tmp_path / "run", SerialExecutor(), easy)
+    assert result.reached_target and result.finished
+    assert len(result.history) == 1
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        assert store.stages()[0]["finished"]
+
+
+def test_seed_genomes_start_generation_zero():
+    seed = Variation().random(np.random.default_rng(11))
+    settings = EvolutionSettings(**{**SETTINGS.__dict__, "generations": 1})
+    result = evolve(settings, executor=SerialExecutor(), seeds=[seed])
+    first, *rest = result.population
+    assert first.origin == "seed" and first.genome == seed
+    assert all(p.origin == "mutation" and p.parents == (0,) for p in rest)
+
+
+def test_same_results_with_serial_one_and_two_worker_processes(tmp_path):
+    run_into(tmp_path / "serial", SerialExecutor())
+    with ProcessExecutor(1) as one:
+        run_into(tmp_path / "one", one)
+    with ProcessExecutor(2) as two:
+        run_into(tmp_path / "two", two)
+    serial = results(tmp_path / "serial")
+    assert len(serial[0]) == 18
+    # Real evaluations happened: not every individual failed or scored the same.
+    assert len({row[3] for row in serial[0]}) > 3
+    assert results(tmp_path / "one") == serial
+    assert results(tmp_path / "two") == serial
+
+
+def test_resumed_run_equals_uninterrupted_run(tmp_path):
+    run_into(tmp_path / "whole", SerialExecutor())
+    partial = run_into(tmp_path / "cut", SerialExecutor(), stop_after=1)
+    assert not partial.finished and len(partial.history) == 1
+    with RunStore.open(tmp_path / "cut", write=True) as store:
+        resumed = evolve(SETTINGS, executor=SerialExecutor(), store=store)
+    assert resumed.finished
+    assert results(tmp_path / "cut") == results(tmp_path / "whole")
+
+
+def test_diversity_is_zero_for_clones_and_grows_with_differences():
+    g = Variation().random(np.random.default_rng(2))
+    assert diversity([g, g, g]) == 0.0
+    bigger = {**g, "brain": g["brain"] + g["brain"][:1]}
+    assert diversity([g, bigger]) > 0.0
