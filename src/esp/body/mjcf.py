@@ -3,7 +3,8 @@
 Built with `mujoco.MjSpec`; every name follows the table in docs/architecture.md
 ("MuJoCo names"). Muscles are MuJoCo's own parts (section 2.5): a spatial tendon
 between two sites and a `general` actuator whose affine gain makes it a spring of
-stiffness u * strength resting at the expressed length, with damping proportional to
+stiffness u * strength pulling towards a fixed fraction of its expressed length (see
+PhysicsSettings.muscle_rest_ratio), with damping proportional to
 that stiffness, so no Python code applies forces per step.
 
 Adjacent segments collide (MuJoCo's parent filter is off), so joint limits come from
@@ -160,8 +161,9 @@ def _build_spec(plan: BodyPlan, scene: Scene, physics: PhysicsSettings) -> mujoc
         tendon.wrap_site(f"muscle{j}_b")
         k = m.strength
         gain = np.zeros(10)
-        # force = u * (k * rest - k * L - k * s * dL/dt): a spring of stiffness u * k.
-        gain[:3] = [k * m.rest_length, -k, -k * physics.muscle_damping]
+        # force = u * (k * r * rest - k * L - k * s * dL/dt): a spring of stiffness u * k
+        # pulling towards r times the expressed length (r = muscle_rest_ratio).
+        gain[:3] = [k * physics.muscle_rest_ratio * m.rest_length, -k, -k * physics.muscle_damping]
         spec.add_actuator(
             name=f"muscle{j}",
             trntype=mujoco.mjtTrn.mjTRN_TENDON,

@@ -25,6 +25,11 @@ class PhysicsSettings:
       (hinges) or N s/m (slides).
     armature: rotor inertia added to every creature joint dof, kg m^2 (or kg for slides);
       keeps light segments on stiff muscles stable.
+    muscle_rest_ratio: an active muscle pulls towards this fraction of its length in the
+      expressed pose. At 1.0 every muscle rests exactly at the expressed pose, so
+      antagonist muscles only change how stiffly the pose is held and the creature
+      cannot move it (measured: no locomotion at all); below 1.0 activation contracts,
+      and the balance of antagonists' activations sets the joint angle.
     drop_height: gap in metres between the creature's lowest point and the floor when the
       model is built (the rollout lets it settle before measuring).
     light_falloff: distance in metres at which a light's signal falls to half.
@@ -40,6 +45,7 @@ class PhysicsSettings:
     muscle_damping: float = 0.05
     joint_damping: float = 0.01
     armature: float = 0.002
+    muscle_rest_ratio: float = 0.6
     drop_height: float = 0.02
     light_falloff: float = 3.0
     speed_cap: float = 20.0
