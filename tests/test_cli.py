@@ -1,6 +1,7 @@
 """The `esp` command line end to end on tiny runs: evolve, show (a valid PNG), resume,
 and errors as one line with exit status 2 that leave the disk unchanged."""
 
+import signal
 import struct
 import subprocess
 import sys
@@ -107,3 +108,25 @@ def test_evolve_refuses_a_non_empty_folder(tmp_path):
     proc = esp("evolve", "--out", folder, *TINY)
     assert proc.returncode == 2 and "not empty" in proc.stderr
     assert [p.name for p in folder.iterdir()] == ["keep.txt"]
+
+
+def test_ctrl_c_stops_cleanly_and_resume_finishes_the_run(tmp_path):
+    run = tmp_path / "run"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "esp.cli", "evolve", "--out", str(run), "--population", "4",
+         "--generations", "40", "--workers", "1", "--param", "duration=0.5"],
+        stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    # Progress lines arrive one per generation when stderr is not a terminal.
+    first = proc.stderr.readline()
+    assert first.startswith("generation 0 (1/40)")
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    assert f"esp resume {run}" in err and "Traceback" not in err
+    with RunStore.open(run, write=False) as store:
+        done = store.last_generation(1)
+        assert store.count_rows("individuals") == 4 * (done + 1)
+    assert done < 39
+    assert esp("resume", run).returncode == 0
+    with RunStore.open(run, write=False) as store:
+        assert store.last_generation(1) == 39 and store.stages()[0]["finished"]

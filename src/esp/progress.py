@@ -21,11 +21,11 @@ def _clock(seconds: float) -> str:
 class Progress:
     """Call `update(stats)` once per generation and `close()` at the end."""
 
-    def __init__(self, total: int, *, stream: TextIO | None = None, first: int = 0,
-                 label: str = ""):
+    def __init__(self, total: int, *, stream: TextIO | None = None, label: str = ""):
         self.total = total
         self.stream = stream if stream is not None else sys.stderr
-        self.first = first
+        # The first generation shown (later than 0 on a resumed run) anchors the estimate.
+        self.first: int | None = None
         self.label = f"{label} " if label else ""
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self._began = time.monotonic()
@@ -33,12 +33,14 @@ class Progress:
 
     def line(self, stats) -> str:
         done = stats.generation + 1
+        if self.first is None:
+            self.first = stats.generation
         elapsed = time.monotonic() - self._began
         per_gen = elapsed / max(1, done - self.first)
         left = per_gen * (self.total - done)
-        return (f"{self.label}generation {done}/{self.total}  best {stats.best:.4f}  "
-                f"mean {stats.mean:.4f}  {stats.evals_per_second:.1f} evals/s  "
-                f"left {_clock(left)}")
+        return (f"{self.label}generation {stats.generation} ({done}/{self.total})  "
+                f"best {stats.best:.4f}  mean {stats.mean:.4f}  "
+                f"{stats.evals_per_second:.1f} evals/s  left {_clock(left)}")
 
     def update(self, stats) -> None:
         text = self.line(stats)

@@ -45,8 +45,8 @@ class EvolutionSettings:
     task: str = _opt("forward", "registered task to evolve for (see esp.tasks.registry)",
                      cli=True)
     task_params: Mapping[str, Any] = _opt(dict, "task parameters (task defaults if omitted)")
-    population: int = _opt(80, "individuals per generation", cli=True)
-    generations: int = _opt(50, "generations to run, generation 0 included", cli=True)
+    population: int = _opt(100, "individuals per generation", cli=True)
+    generations: int = _opt(60, "generations to run, generation 0 included", cli=True)
     elite: int = _opt(3, "best individuals copied unchanged into the next generation", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     crossover_rate: float = _opt(0.2, "probability an offspring comes from crossover", cli=True)
