@@ -114,3 +114,45 @@ def three_segment_crawler() -> Genome:
             ),
         ),
     )
+
+
+def ten_segment_creature() -> Genome:
+    """10 segments, 8 muscles, 4 photoreceptors: a box body with four two-part legs
+    (mirrored pairs, recursive shins) and a welded sphere head."""
+    body = box(1, size=(0.12, 0.06, 0.03))
+    leg = capsule(2, size=(0.025, 0.06, 0.0), limit=2)
+    head = sphere(3, 0.04)
+    fore, hind, tilt = (0.5, 1.0, 0.0), (-0.5, 1.0, 0.0), (0.0, 0.5, 0.0)
+    joints = (
+        edge(4, 1, 2, anchor=fore, orientation=tilt),
+        edge(5, 1, 2, anchor=fore, orientation=tilt, reflect=True),
+        edge(6, 1, 2, type="spherical", anchor=hind, orientation=tilt),
+        edge(7, 1, 2, type="spherical", anchor=hind, orientation=tilt, reflect=True),
+        edge(8, 2, 2, anchor=(0.0, 0.0, 1.0)),
+        edge(9, 1, 3, type="fixed"),
+    )
+    muscles = tuple(
+        Muscle(
+            id=10 + i,
+            joint=j,
+            parent_point=(1.0, 1.0, 0.0),
+            child_point=(1.0, 0.0, 1.0),
+            strength=300.0,
+        )
+        for i, j in enumerate((4, 5, 6, 7))
+    ) + (
+        Muscle(
+            id=20,
+            joint=8,
+            parent_point=(1.0, 0.0, 1.0),
+            child_point=(1.0, 0.0, -1.0),
+            strength=300.0,
+        ),
+    )
+    eyes = tuple(
+        Photoreceptor(id=30 + i, segment=1, direction=d)
+        for i, d in enumerate(((1, 0, 0.3), (-1, 0, 0.3), (0, 1, 0.3), (0, -1, 0.3)))
+    )
+    return Genome(
+        root=1, segments=(body, leg, head), joints=joints, muscles=muscles, photoreceptors=eyes
+    )

@@ -116,7 +116,8 @@ def _one_muscle() -> Genome:
 
 
 def test_muscle_force_is_zero_at_rest_activation_and_pulls_a_stretched_muscle_back():
-    built = build_model(express(_one_muscle()), Scene(), PhysicsSettings(gravity=(0, 0, 0)))
+    physics = PhysicsSettings(gravity=(0, 0, 0))
+    built = build_model(express(_one_muscle()), Scene(), physics)
     m, data = built.model, mujoco.MjData(built.model)
     hinge = m.joint("joint1").qposadr[0]
     rest = built.plan.muscles[0].rest_length
@@ -134,10 +135,22 @@ def test_muscle_force_is_zero_at_rest_activation_and_pulls_a_stretched_muscle_ba
     assert data.actuator_force[0] == 0.0
     data.ctrl[0] = 1.0
     mujoco.mj_forward(m, data)
-    assert np.isclose(data.actuator_force[0], 500.0 * (rest - stretched))
+    target = physics.muscle_rest_ratio * rest
+    assert np.isclose(data.actuator_force[0], 500.0 * (target - stretched))
+    assert data.actuator_force[0] < 0.0  # negative along the tendon: shortening
     for _ in range(40):
         mujoco.mj_step(m, data)
-    assert abs(data.ten_length[0] - rest) < 0.5 * (stretched - rest)
+    assert data.ten_length[0] < stretched - 0.5 * (stretched - rest)
+
+
+def test_muscle_force_at_half_activation_is_half_the_spring_force():
+    built = build_model(express(_one_muscle()), Scene())
+    data = mujoco.MjData(built.model)
+    data.ctrl[0] = 0.5
+    mujoco.mj_forward(built.model, data)
+    rest = built.plan.muscles[0].rest_length
+    expected = 0.5 * 500.0 * (built.physics.muscle_rest_ratio * rest - data.ten_length[0])
+    assert np.isclose(data.actuator_force[0], expected)
 
 
 def test_adjacent_segments_collide_so_shape_limits_the_joint():
