@@ -16,6 +16,7 @@ def chain_xml(
     obstacle: tuple[float, float, float] | None = None,
     height: float = 0.06,
     timestep: float = 0.005,
+    integrator: str = "implicitfast",
 ) -> str:
     """A chain of boxes along +x joined by y hinges, two antagonist muscles per joint
     (top and bottom), eyes as (segment, local position, facing), mocap lights, an optional
@@ -62,7 +63,7 @@ def chain_xml(
         f"</spatial>" for j in range(n_mus)
     )
     return f"""<mujoco>
-  <option timestep="{timestep}" integrator="implicitfast"/>
+  <option timestep="{timestep}" integrator="{integrator}"/>
   <worldbody>
     <geom name="floor" type="plane" size="5 5 0.1"/>
     {box}{light_xml}{body}
@@ -85,3 +86,27 @@ def chain_model(strength: float = 50.0, **kw) -> mujoco.MjModel:
         act.ctrllimited = 1
         act.ctrlrange = [0.0, 1.0]
     return spec.compile()
+
+
+def random_brain_genome(rng, n_muscles: int, n_receptors: int, n_internal: int = 20):
+    """A genome (one segment gene) with a random brain bound to hand-made phenotype refs;
+    returns (genome, muscle_refs, receptor_refs)."""
+    from esp.brain.nodes import INTERNAL_TYPES
+    from esp.genome.random import random_params
+    from esp.genome.types import BrainNode, Genome, Ref, Segment
+
+    muscles = [Ref(kind="muscle", gene=1000, instance=j) for j in range(n_muscles)]
+    receptors = [Ref(kind="photoreceptor", gene=2000, instance=k) for k in range(n_receptors)]
+    nodes = [BrainNode(id=1 + j, type="muscle_length", ref=r) for j, r in enumerate(muscles)]
+    nodes += [BrainNode(id=100 + k, type="photoreceptor", ref=r) for k, r in enumerate(receptors)]
+    ids = [n.id for n in nodes] + [300 + i for i in range(n_internal)]
+    for i in range(n_internal):
+        t = str(rng.choice(INTERNAL_TYPES))
+        k = int(rng.integers(0, 4))
+        inputs = tuple(int(x) for x in rng.choice(ids, size=k))
+        nodes.append(BrainNode(id=300 + i, type=t, params=random_params(rng, t), inputs=inputs))
+    for j, r in enumerate(muscles):
+        src = int(rng.choice(ids))
+        nodes.append(BrainNode(id=500 + j, type="muscle", ref=r, inputs=(src,)))
+    seg = Segment(id=1, shape="box", size=(0.1, 0.05, 0.05), density=500.0, friction=1.0)
+    return Genome(root=1, segments=(seg,), brain=tuple(nodes)), muscles, receptors

@@ -82,7 +82,10 @@ def _defines() -> list[str]:
 
 
 def _compiler() -> str | None:
-    return shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+    # an explicit CC is honoured as given; otherwise the usual names
+    if os.environ.get("CC"):
+        return shutil.which(os.environ["CC"])
+    return shutil.which("cc") or shutil.which("gcc")
 
 
 def cache_dir() -> Path:
