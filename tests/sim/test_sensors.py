@@ -9,12 +9,11 @@ import numpy as np
 import pytest
 from handmade import chain_model
 
+from esp.brain.compile import compile_brain
+from esp.genome.types import Genome, Segment
 from esp.sim.rollout import RolloutConfig, index_by_names, rollout
 from esp.sim.sensors import muscle_length_signal, photoreceptor_signal
 from esp.sim.world import Light, Scene
-
-from esp.brain.compile import compile_brain
-from esp.genome.types import Genome, Segment
 
 EYE = (0, (0.1, 0.0, 0.0), (1.0, 0.0, 0.0))  # on seg0's +x face, facing +x
 Z = 0.06  # creature height in the hand-made model
