@@ -7,6 +7,8 @@ import subprocess
 import sys
 import zlib
 
+import pytest
+
 from esp.cli import main
 from esp.genome.codec import load_genome
 from esp.store.db import RunStore
@@ -110,11 +112,12 @@ def test_evolve_refuses_a_non_empty_folder(tmp_path):
     assert [p.name for p in folder.iterdir()] == ["keep.txt"]
 
 
-def test_ctrl_c_stops_cleanly_and_resume_finishes_the_run(tmp_path):
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_ctrl_c_stops_cleanly_and_resume_finishes_the_run(tmp_path, workers):
     run = tmp_path / "run"
     proc = subprocess.Popen(
         [sys.executable, "-m", "esp.cli", "evolve", "--out", str(run), "--population", "4",
-         "--generations", "40", "--workers", "1", "--param", "duration=0.5"],
+         "--generations", "40", "--workers", workers, "--param", "duration=0.5"],
         stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     # Progress lines arrive one per generation when stderr is not a terminal.
     first = proc.stderr.readline()

@@ -76,7 +76,15 @@ class ProcessExecutor:
         return list(self._pool.map(fn, items, chunksize=chunk))
 
     def close(self) -> None:
-        self._pool.shutdown(wait=True, cancel_futures=True)
+        """Stop the workers now, also in the middle of a map (Ctrl-C): a waiting shutdown
+        can hang once an interrupt has broken into the pool's bookkeeping, and an
+        unfinished generation is never recorded anyway."""
+        processes = list(getattr(self._pool, "_processes", {}).values())
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        for process in processes:
+            process.terminate()
+        for process in processes:
+            process.join(timeout=5)
 
     def __enter__(self) -> ProcessExecutor:
         return self
