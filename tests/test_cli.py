@@ -133,3 +133,30 @@ def test_ctrl_c_stops_cleanly_and_resume_finishes_the_run(tmp_path, workers):
     assert esp("resume", run).returncode == 0
     with RunStore.open(run, write=False) as store:
         assert store.last_generation(1) == 39 and store.stages()[0]["finished"]
+
+
+def test_trace_and_export_of_an_evolved_champion(tmp_path, capsys):
+    import json
+
+    import mujoco
+
+    run = tmp_path / "run"
+    assert main(["evolve", "--out", str(run), *TINY]) == 0
+    champion = run / "champion.json"
+    trace = tmp_path / "trace.json"
+    assert main(["trace", str(champion), "--task", "forward", "--param", "duration=0.5",
+                 "--out", str(trace)]) == 0
+    doc = json.loads(trace.read_text())
+    assert doc["meta"]["task"] == "forward" and len(doc["frames"]) > 1
+    xml = tmp_path / "creature.xml"
+    assert main(["export", str(champion), "--mjcf", str(xml)]) == 0
+    model = mujoco.MjModel.from_xml_path(str(xml))
+    assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "seg0") >= 0
+
+
+def test_trace_of_a_bad_genome_file_is_one_line(tmp_path):
+    bad = tmp_path / "g.json"
+    bad.write_text('{"schema": 1, "segments": "none"}')
+    proc = esp("trace", bad, "--out", tmp_path / "t.json")
+    assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1
+    assert str(bad) in proc.stderr and not (tmp_path / "t.json").exists()

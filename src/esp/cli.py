@@ -104,6 +104,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except EspError as err:
         print(f"esp: error: {err}", file=sys.stderr)
         return EXIT_ERROR
+    except BrokenPipeError:
+        # Output piped into e.g. `head`, which stopped reading: not an error of ours.
+        sys.stderr.close()
+        return 0
 
 
 # -- evolve / resume -----------------------------------------------------------------------
@@ -229,14 +233,22 @@ def cmd_show(args: argparse.Namespace) -> int:
 # -- trace / export / bench -----------------------------------------------------------------
 def cmd_trace(args: argparse.Namespace) -> int:
     from esp.genome.codec import load_genome
-    from esp.sim.trace import record_trace, save_trace
-    from esp.tasks.registry import get_task
+    from esp.sim.trace import save_trace
+    from esp.tasks.evaluate import EvalRequest, prepare, run_scenario
 
     genome = load_genome(args.genome)
-    get_task(args.task).parse_params(dict(args.params), "<argument>")
-    trace = record_trace(genome, task=args.task, params=dict(args.params))
-    save_trace(trace, args.out)
-    print(f"trace written to {args.out}")
+    request = EvalRequest(task=args.task, params=dict(args.params))
+    task, params, scenarios, built, brain = prepare(genome, request)
+    scenario = scenarios[0]
+    result = run_scenario(built, brain, scenario)
+    meta = {"task": args.task, "params": dict(args.params), "scenario": scenario.name,
+            "failure": result.failure}
+    if not result.failure:
+        score, _ = task.score(params, scenario, result, built)
+        meta["score"] = float(score)
+    save_trace(result, built, genome, meta, args.out)
+    print(f"trace of scenario '{scenario.name}' written to {args.out}"
+          + (f" (failed: {result.failure})" if result.failure else ""))
     return 0
 
 
