@@ -4,7 +4,9 @@ genomes, identical results on every executor, and resume equal to an uninterrupt
 import sqlite3
 
 import numpy as np
+import pytest
 
+from esp.errors import RunError
 from esp.evolve.executors import ProcessExecutor, SerialExecutor
 from esp.evolve.loop import evolve
 from esp.evolve.population import Variation, diversity
@@ -113,3 +115,16 @@ def test_diversity_is_zero_for_clones_and_grows_with_differences():
     assert diversity([g, g, g]) == 0.0
     bigger = {**g, "brain": g["brain"] + g["brain"][:1]}
     assert diversity([g, bigger]) > 0.0
+
+
+def test_continuing_a_stage_with_other_settings_is_refused(tmp_path):
+    run_into(tmp_path / "run", SerialExecutor(), stop_after=1)
+    other = EvolutionSettings(**{**SETTINGS.__dict__, "seed": 6, "workers": 2})
+    with RunStore.open(tmp_path / "run", write=True) as store:
+        with pytest.raises(RunError, match="seed"):
+            evolve(other, executor=SerialExecutor(), store=store)
+        assert store.last_generation(1) == 0
+        # Another worker count is fine: it never changes results.
+        evolve(EvolutionSettings(**{**SETTINGS.__dict__, "workers": 2}),
+               executor=SerialExecutor(), store=store)
+        assert store.last_generation(1) == 2

@@ -19,6 +19,7 @@ from dataclasses import dataclass, replace
 from functools import partial
 from typing import Any
 
+from esp.errors import RunError
 from esp.evolve.executors import Executor
 from esp.evolve.population import (
     Individual,
@@ -82,6 +83,8 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     variation = replace(variation or Variation(), rates=settings.mutation)
     request_seed = eval_seed(settings.seed)
     stage_id = store.stage(stage, settings_to_dict(settings)) if store else None
+    if store is not None:
+        _check_same_settings(store, stage, settings)
     history: list[GenerationRow] = []
     population: list[Individual] = []
     start = 0
@@ -140,6 +143,16 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     return EvolutionResult(champion=population[best], champion_generation=generation - 1,
                            population=tuple(population), history=tuple(history),
                            reached_target=_reached(settings, history), finished=finished)
+
+
+def _check_same_settings(store: RunStore, stage: str, settings: EvolutionSettings) -> None:
+    # Continuing a stage with other settings would silently mix two different runs.
+    recorded = next(s["settings"] for s in store.stages() if s["name"] == stage)
+    now = settings_to_dict(settings)
+    for name in sorted(set(recorded) | set(now)):
+        if name != "workers" and recorded.get(name) != now.get(name):
+            raise RunError(f"{store.folder}: stage '{stage}' was started with {name} = "
+                           f"{recorded.get(name)!r}, not {now.get(name)!r}")
 
 
 def _reached(settings: EvolutionSettings, history: Sequence[GenerationRow]) -> bool:
