@@ -266,8 +266,10 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def cmd_bench(args: argparse.Namespace) -> int:
     from esp.bench import run_bench
+    from esp.bench_evals import run_eval_bench
 
     figures = run_bench()
+    figures["evaluations"] = run_eval_bench()
     if args.json:
         print(json.dumps(figures, indent=2, sort_keys=True))
     else:

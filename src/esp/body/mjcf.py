@@ -119,7 +119,9 @@ def _build_spec(plan: BodyPlan, scene: Scene, physics: PhysicsSettings) -> mujoc
         name="floor",
         type=mujoco.mjtGeom.mjGEOM_PLANE,
         size=[0, 0, 0.05],
-        friction=[scene.floor_friction, 0.005, 0.0001],
+        friction=[scene.floor_friction, physics.torsional_friction, physics.rolling_friction],
+        # condim 6: sliding, torsional and rolling friction all act on floor contacts.
+        condim=6,
         rgba=[0.55, 0.6, 0.65, 1],
         group=0,
     )

@@ -30,6 +30,10 @@ class PhysicsSettings:
       antagonist muscles only change how stiffly the pose is held and the creature
       cannot move it (measured: no locomotion at all); below 1.0 activation contracts,
       and the balance of antagonists' activations sets the joint angle.
+    rolling_friction: rolling resistance of the floor contact, m (MuJoCo's third friction
+      coefficient, with condim 6). Without it a wheel-like body set rolling by its own
+      fall rolls on forever for free.
+    torsional_friction: spin resistance of the floor contact, m.
     drop_height: gap in metres between the creature's lowest point and the floor when the
       model is built (the rollout lets it settle before measuring).
     light_falloff: distance in metres at which a light's signal falls to half.
@@ -46,6 +50,8 @@ class PhysicsSettings:
     joint_damping: float = 0.01
     armature: float = 0.002
     muscle_rest_ratio: float = 0.6
+    rolling_friction: float = 0.005
+    torsional_friction: float = 0.005
     drop_height: float = 0.02
     light_falloff: float = 3.0
     speed_cap: float = 20.0

@@ -7,10 +7,12 @@ run. A cluster backend (Ray) is one more class with the same two methods.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import multiprocessing
 import os
 import signal
+import sys
 from collections.abc import Callable, Iterable
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, Protocol
@@ -42,9 +44,20 @@ class SerialExecutor:
         self.close()
 
 
-def _ignore_sigint() -> None:
+_PR_SET_PDEATHSIG = 1
+
+
+def _init_worker() -> None:
     # Ctrl-C goes to the whole process group; only the driver should react to it.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # A driver killed outright (SIGKILL, OOM) must not leave workers burning the cores:
+    # on Linux ask the kernel to end this worker when its parent goes.
+    if sys.platform.startswith("linux"):
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
+        except (OSError, AttributeError):
+            pass
 
 
 def default_workers() -> int:
@@ -66,7 +79,7 @@ class ProcessExecutor:
         self.workers = workers or default_workers()
         context = multiprocessing.get_context(start_method)
         self._pool = ProcessPoolExecutor(
-            max_workers=self.workers, mp_context=context, initializer=_ignore_sigint)
+            max_workers=self.workers, mp_context=context, initializer=_init_worker)
 
     def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]:
         items = list(items)

@@ -43,6 +43,8 @@ class Task(ABC):
 
     name: ClassVar[str]
     Params: ClassVar[type]
+    # Also roll out each scenario with every muscle slack and pass that to `score`.
+    passive_baseline: ClassVar[bool] = False
 
     def parse_params(self, values: Mapping[str, Any], source: str = "<task params>"):
         """Params from a plain mapping, with a clear error for unknown or bad values."""
@@ -66,8 +68,10 @@ class Task(ABC):
         """The scenarios one evaluation runs (all share one scene layout)."""
 
     @abstractmethod
-    def score(self, params, scenario: Scenario, result, built) -> tuple[float, dict]:
-        """Score of one scenario's rollout, and figures worth recording."""
+    def score(self, params, scenario: Scenario, result, built, passive=None
+              ) -> tuple[float, dict]:
+        """Score of one scenario's rollout, and figures worth recording. `passive` is the
+        same scenario with every muscle slack, when the task asks for it."""
 
     def combine(self, params, scores: Sequence[float]) -> float:
         """One fitness from the scenario scores; the mean unless a task says otherwise."""
@@ -93,7 +97,8 @@ def _load_builtin() -> None:
 def get_task(name: str, source: str = "<argument>") -> Task:
     _load_builtin()
     if name not in _TASKS:
-        raise InputError(source, "task", f"unknown task '{name}' (known: {', '.join(task_names())})")
+        known = ", ".join(task_names())
+        raise InputError(source, "task", f"unknown task '{name}' (known: {known})")
     return _TASKS[name]
 
 

@@ -1,0 +1,106 @@
+"""FORWARD LOCOMOTION: the paper's fitness formula, and that known exploits score low."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import creatures
+import pytest
+
+from esp.genome.codec import genome_to_dict
+from esp.tasks.evaluate import EvalRequest, evaluate, evaluate_genome
+from esp.tasks.locomotion import ForwardParams, forward_fitness
+
+FORWARD = EvalRequest(task="forward", params={"duration": 4.0})
+
+
+def speed_of(evaluation) -> float:
+    assert evaluation.failure is None, evaluation.failure
+    return evaluation.details["scenarios"][0]["speed"]
+
+
+def test_fitness_puts_speed_first_and_efficiency_second():
+    p = ForwardParams()
+    slow_efficient = forward_fitness(0.10, 0.99, p.step, p.max_speed)
+    fast_wasteful = forward_fitness(0.10 + p.step, 0.0, p.step, p.max_speed)
+    assert fast_wasteful > slow_efficient
+    same_step_better = forward_fitness(0.11, 0.9, p.step, p.max_speed)
+    same_step_worse = forward_fitness(0.11, 0.1, p.step, p.max_speed)
+    assert same_step_better > same_step_worse
+
+
+def test_fitness_caps_speed_at_max_speed():
+    p = ForwardParams()
+    assert forward_fitness(100.0, 1.0, p.step, p.max_speed) == forward_fitness(
+        p.max_speed, 1.0, p.step, p.max_speed)
+    assert forward_fitness(0.0, 0.0, p.step, p.max_speed) == 0.0
+
+
+def test_a_rigid_body_without_moving_parts_does_not_travel():
+    ev = evaluate_genome(creatures.rigid_box(), FORWARD)
+    assert speed_of(ev) < 0.005
+    assert ev.fitness < 0.01
+
+
+def test_falling_over_at_the_start_is_not_paid_for():
+    ev = evaluate_genome(creatures.tall_pole(), FORWARD)
+    assert speed_of(ev) < 0.03
+
+
+def test_interpenetrating_segments_release_no_energy():
+    ev = evaluate_genome(creatures.overlapping_twins(), FORWARD)
+    assert speed_of(ev) < 0.005
+
+
+def test_a_paddling_creature_travels_and_outscores_the_exploits():
+    paddler = evaluate_genome(creatures.paddler(), FORWARD)
+    assert speed_of(paddler) > 0.008
+    for exploit in (creatures.rigid_box(), creatures.tall_pole(), creatures.overlapping_twins()):
+        assert evaluate_genome(exploit, FORWARD).fitness < paddler.fitness
+
+
+def test_muscles_across_a_fixed_joint_move_nothing():
+    ev = evaluate_genome(creatures.paddler(joint_type="fixed"), FORWARD)
+    assert speed_of(ev) < 0.005
+
+
+def test_limbs_flung_at_absurd_speed_are_a_failure_not_a_fitness():
+    # Far stronger than any valid genome may be: the paddle is flung, the rollout fails.
+    wild = creatures.paddler(strength=5e7, frequency=4.0)
+    ev = evaluate_genome(wild, FORWARD)
+    assert ev.failure is not None
+    assert ev.fitness == 0.0
+
+
+def test_degenerate_segment_sizes_are_rejected_with_a_reason():
+    genome = creatures.rigid_box()
+    tiny = dataclasses.replace(genome, segments=(dataclasses.replace(
+        genome.segments[0], size=(0.001, 0.1, 0.05)),))
+    ev = evaluate(genome_to_dict(tiny), FORWARD)
+    assert ev.fitness == 0.0
+    assert "size" in ev.failure
+
+
+def test_the_same_request_gives_the_same_evaluation():
+    genome = genome_to_dict(creatures.paddler())
+    assert evaluate(genome, FORWARD) == evaluate(genome, FORWARD)
+
+
+@pytest.mark.parametrize("params", [{"duration": -1.0}, {"speed": 1.0}, {"step": float("nan")}])
+def test_bad_task_parameters_are_a_clear_failure(params):
+    ev = evaluate(genome_to_dict(creatures.rigid_box()), EvalRequest(task="forward", params=params))
+    assert ev.fitness == 0.0 and ev.failure
+
+
+def test_the_cached_passive_twin_is_the_one_a_fresh_rollout_gives():
+    from esp.tasks import evaluate as evaluation
+
+    first = creatures.paddler(frequency=1.0)
+    second = creatures.paddler(frequency=3.0)  # same body, other brain
+    evaluation._PASSIVE_CACHE.clear()
+    evaluate_genome(first, FORWARD)
+    from_cache = evaluate_genome(second, FORWARD)
+    evaluation._PASSIVE_CACHE.clear()
+    fresh = evaluate_genome(second, FORWARD)
+    assert from_cache == fresh
+    assert from_cache.details["scenarios"][0]["passive_speed"] >= 0.0
