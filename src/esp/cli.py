@@ -8,6 +8,7 @@ The evolution flags are derived from EvolutionSettings, so each option is declar
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 import time
@@ -92,13 +93,25 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("bench", help="measure step cost and evaluations per second")
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
+
+    for name in COMMAND_MODULES:
+        module = importlib.import_module(name)
+        module.add_commands(sub, _COMMANDS)
     return parser
 
 
+# Further command groups live in their own modules: each has
+# `add_commands(subparsers, handlers)` adding its parsers and handler functions.
+COMMAND_MODULES: tuple[str, ...] = ()
+
+_COMMANDS: dict[str, Any] = {}
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    _COMMANDS.update({"evolve": cmd_evolve, "resume": cmd_resume, "show": cmd_show,
+                      "trace": cmd_trace, "export": cmd_export, "bench": cmd_bench})
     args = build_parser().parse_args(argv)
-    handler = {"evolve": cmd_evolve, "resume": cmd_resume, "show": cmd_show,
-               "trace": cmd_trace, "export": cmd_export, "bench": cmd_bench}[args.command]
+    handler = _COMMANDS[args.command]
     try:
         return handler(args)
     except EspError as err:
