@@ -61,3 +61,16 @@ def test_elites_are_the_best_first_with_ties_to_lower_index():
 def test_unknown_method_is_refused():
     with pytest.raises(ValueError):
         selection_probabilities([1.0], "tournament")
+
+
+def test_only_the_surviving_fraction_can_become_parents():
+    fitness = [0.1, 0.9, 0.5, 0.3, 0.7, 0.2, 0.0, 0.4]
+    for method in ("rank", "proportional"):
+        p = selection_probabilities(fitness, method, survivors=0.25)
+        assert set(np.flatnonzero(p)) == {1, 4}
+        assert p.sum() == pytest.approx(1.0)
+
+
+def test_survivors_with_no_fitness_at_all_still_choose_among_the_best_ranked():
+    p = selection_probabilities([0.0] * 8, "proportional", survivors=0.5)
+    assert np.count_nonzero(p) == 4

@@ -127,11 +127,13 @@ def next_generation(previous: Sequence[Individual], settings: EvolutionSettings,
         u = rng.random()
         if u < settings.crossover_rate + settings.graft_rate:
             how = "crossover" if u < settings.crossover_rate else "graft"
-            a, b = select(fitness, settings.selection, rng, count=2)
+            a, b = select(fitness, settings.selection, rng, count=2,
+                          survivors=settings.survivors)
             genome = variation.cross(previous[a].genome, previous[b].genome, rng, how)
             out.append(Individual(genome=genome, origin=how, parents=(a, b)))
         else:
-            (a,) = select(fitness, settings.selection, rng, count=1)
+            (a,) = select(fitness, settings.selection, rng, count=1,
+                          survivors=settings.survivors)
             out.append(Individual(genome=variation.mutate(previous[a].genome, rng),
                                   origin="mutation", parents=(a,)))
     return out

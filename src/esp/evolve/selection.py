@@ -11,8 +11,12 @@ from collections.abc import Sequence
 import numpy as np
 
 
-def selection_probabilities(fitness: Sequence[float], method: str) -> np.ndarray:
+def selection_probabilities(fitness: Sequence[float], method: str,
+                            survivors: float = 1.0) -> np.ndarray:
     """Probability of each individual being picked as a parent.
+
+    survivors: the fraction of the population (best first, at least one) that may be
+      picked at all, as Sims' survival ratio; the rest get probability 0.
 
     proportional: p_i = f_i / sum(f); failed, negative or non-finite fitness counts as 0;
       when every fitness is 0 the choice is uniform (nothing to prefer).
@@ -24,6 +28,19 @@ def selection_probabilities(fitness: Sequence[float], method: str) -> np.ndarray
     if n == 0:
         raise ValueError("cannot select from an empty population")
     f = np.where(np.isfinite(f) & (f > 0.0), f, 0.0)
+    p = _probabilities(f, method)
+    keep = max(1, int(np.ceil(survivors * n)))
+    if keep < n:
+        order = np.argsort(-f, kind="stable")
+        p[order[keep:]] = 0.0
+        if p.sum() <= 0.0:
+            p[order[:keep]] = 1.0
+        p = p / p.sum()
+    return p
+
+
+def _probabilities(f: np.ndarray, method: str) -> np.ndarray:
+    n = f.size
     if method == "proportional":
         total = f.sum()
         if total <= 0.0:
@@ -39,9 +56,9 @@ def selection_probabilities(fitness: Sequence[float], method: str) -> np.ndarray
 
 
 def select(fitness: Sequence[float], method: str, rng: np.random.Generator,
-           count: int = 1) -> list[int]:
-    """Pick `count` parent indices (with replacement)."""
-    p = selection_probabilities(fitness, method)
+           count: int = 1, survivors: float = 1.0) -> list[int]:
+    """Pick `count` parent indices (with replacement) among the best `survivors`."""
+    p = selection_probabilities(fitness, method, survivors)
     # Inverse-CDF on uniform draws: stable across numpy versions for a given rng state.
     cdf = np.cumsum(p)
     cdf[-1] = 1.0

@@ -49,6 +49,8 @@ class EvolutionSettings:
     generations: int = _opt(60, "generations to run, generation 0 included", cli=True)
     elite: int = _opt(3, "best individuals copied unchanged into the next generation", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
+    survivors: float = _opt(
+        0.25, "fraction of each generation, best first, that may become parents", cli=True)
     crossover_rate: float = _opt(0.2, "probability an offspring comes from crossover", cli=True)
     graft_rate: float = _opt(0.1, "probability an offspring comes from grafting", cli=True)
     mutation: MutationRates = _opt(MutationRates, "mutation rates (see esp.genome.mutate)")
@@ -237,6 +239,8 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("elite", f"must be in [0, population), got {s.elite}")
     if s.selection not in SELECTIONS:
         bad("selection", f"must be one of {', '.join(SELECTIONS)}, got {s.selection!r}")
+    if not 0.0 < s.survivors <= 1.0:
+        bad("survivors", f"must be in (0, 1], got {s.survivors}")
     for name in ("crossover_rate", "graft_rate"):
         if not 0.0 <= getattr(s, name) <= 1.0:
             bad(name, f"must be in [0, 1], got {getattr(s, name)}")
