@@ -46,13 +46,14 @@ def _param(text: str) -> tuple[str, Any]:
 
 
 def _add_setting_flags(p: argparse.ArgumentParser) -> None:
-    from esp.evolve.settings import SELECTIONS, option_fields
+    from esp.evolve.settings import EXECUTORS, SELECTIONS, option_fields
     from esp.genome.mutate import MutationRates
 
     kinds = {"int": int, "float": float, "str": str}
     for f in option_fields():
         kind = kinds[f.type.replace(" | None", "")]
-        extra = {"choices": SELECTIONS} if f.name == "selection" else {}
+        extra = {"choices": {"selection": SELECTIONS, "executor": EXECUTORS}[f.name]} \
+            if f.name in ("selection", "executor") else {}
         # SUPPRESS: only flags actually given override the settings file.
         p.add_argument(f"--{f.name.replace('_', '-')}", dest=f.name, type=kind,
                        default=argparse.SUPPRESS, help=f.metadata["help"], **extra)
@@ -65,6 +66,8 @@ def _add_setting_flags(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from esp.evolve.settings import EXECUTORS
+
     parser = _Parser(prog="esp", description="Evolved virtual creatures in MuJoCo.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
@@ -76,6 +79,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("resume", help="continue an interrupted run")
     p.add_argument("run", type=Path)
     p.add_argument("--workers", type=int, help="worker processes (default: as the run)")
+    p.add_argument("--executor", choices=EXECUTORS,
+                   help="where evaluations run (default: as the run; results never change)")
+    p.add_argument("--address", help="Ray cluster HOST:PORT (with --executor ray)")
 
     p = sub.add_parser("show", help="summarise a run and write RUN/fitness.png")
     p.add_argument("run", type=Path)
@@ -159,7 +165,7 @@ def cmd_evolve(args: argparse.Namespace) -> int:
 def cmd_resume(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
-    from esp.evolve.settings import settings_from_dict
+    from esp.evolve.settings import settings_from_dict, with_overrides
     from esp.store.db import RunStore
 
     store = RunStore.open(args.run, write=True)
@@ -172,6 +178,11 @@ def cmd_resume(args: argparse.Namespace) -> int:
             if args.workers < 1:
                 raise InputError("<argument>", "workers", "must be at least 1")
             settings = replace(settings, workers=args.workers)
+        if args.executor is not None or args.address is not None:
+            # Another executor never changes results; the address belongs to Ray alone.
+            kind = args.executor or ("ray" if args.address else settings.executor)
+            settings = with_overrides(settings, {"executor": kind, "address": args.address},
+                                      "<argument>")
     except BaseException:
         store.close()
         raise
@@ -188,7 +199,7 @@ def _run(store, settings) -> int:
     executor = None
     progress = Progress(settings.generations)
     try:
-        executor = make_executor(settings.workers)
+        executor = make_executor(settings.workers, settings.executor, settings.address)
         result = evolve(settings, executor=executor, store=store,
                         on_generation=progress.update)
         progress.close()

@@ -20,7 +20,7 @@ from functools import partial
 from typing import Any
 
 from esp.errors import RunError
-from esp.evolve.executors import Executor
+from esp.evolve.executors import Executor, Lost
 from esp.evolve.population import (
     Individual,
     Variation,
@@ -30,8 +30,8 @@ from esp.evolve.population import (
     next_generation,
 )
 from esp.evolve.selection import elite_indices
-from esp.evolve.settings import EvolutionSettings, settings_to_dict
-from esp.store.db import GenerationRow, IndividualRow, RunStore
+from esp.evolve.settings import RUNTIME_ONLY, EvolutionSettings, settings_to_dict
+from esp.store.db import GenerationRow, IndividualRow, RunStore, kill_point
 from esp.tasks.evaluate import EvalRequest, Evaluation, evaluate
 
 EvaluateFn = Callable[[dict, EvalRequest], Evaluation]
@@ -116,7 +116,11 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
         results = executor.map(partial(_call, evaluate_fn),
                                [(candidates[i].genome, request) for i in todo])
         eval_time = time.perf_counter() - eval_began
+        kill_point("evaluated")
         for i, res in zip(todo, results, strict=True):
+            if isinstance(res, Lost):
+                # Its worker died even when it ran alone: a recorded failure, not a crash.
+                res = Evaluation(0.0, res.reason, {})
             fitness, failure = float(res.fitness), res.failure
             # A non-finite score is a failure, never a good fitness.
             if not math.isfinite(fitness):
@@ -131,6 +135,7 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
             rows = [_to_row(i, ind) for i, ind in enumerate(population)]
             best = elite_indices([p.fitness for p in population], 1)[0]
             store.write_generation(stage_id, stats, rows, rows[best])
+            kill_point("recorded")
         if on_generation is not None:
             on_generation(stats)
         prev_params = params
@@ -150,7 +155,7 @@ def _check_same_settings(store: RunStore, stage: str, settings: EvolutionSetting
     recorded = next(s["settings"] for s in store.stages() if s["name"] == stage)
     now = settings_to_dict(settings)
     for name in sorted(set(recorded) | set(now)):
-        if name != "workers" and recorded.get(name) != now.get(name):
+        if name not in RUNTIME_ONLY and recorded.get(name) != now.get(name):
             raise RunError(f"{store.folder}: stage '{stage}' was started with {name} = "
                            f"{recorded.get(name)!r}, not {now.get(name)!r}")
 

@@ -18,6 +18,10 @@ from esp.errors import InputError
 from esp.genome.mutate import MutationRates
 
 SELECTIONS = ("rank", "proportional")
+EXECUTORS = ("process", "serial", "ray")
+# Options that decide only where and how fast evaluations run, never the results: a run
+# may be resumed with other values.
+RUNTIME_ONLY = frozenset({"workers", "executor", "address"})
 
 
 def _opt(default: Any, help: str, **kw: Any) -> Any:
@@ -40,7 +44,8 @@ class ShapingStage:
 @dataclass(frozen=True, kw_only=True)
 class EvolutionSettings:
     """Everything that decides the results of one evolution; see each field's help text
-    (units included). `workers` alone never changes results, only speed."""
+    (units included). The RUNTIME_ONLY options (workers, executor, address) never change
+    results, only speed."""
 
     task: str = _opt("forward", "registered task to evolve for (see esp.tasks.registry)",
                      cli=True)
@@ -57,6 +62,10 @@ class EvolutionSettings:
     seed: int = _opt(0, "run seed; same seed and settings give identical results", cli=True)
     workers: int | None = _opt(None, "evaluation worker processes (default: all cores)",
                                cli=True)
+    executor: str = _opt("process", "where evaluations run: 'process' (local worker "
+                         "processes, serial for one worker), 'serial' or 'ray'", cli=True)
+    address: str | None = _opt(None, "Ray cluster to join, HOST:PORT (executor 'ray'; "
+                               "default: RAY_ADDRESS, else a local Ray instance)", cli=True)
     target_fitness: float | None = _opt(
         None, "stop early once the best fitness reaches this (default: never)", cli=True)
     shaping: tuple[ShapingStage, ...] = _opt(
@@ -250,3 +259,7 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("seed", f"must be in [0, 2^63), got {s.seed}")
     if s.workers is not None and s.workers < 1:
         bad("workers", f"must be at least 1, got {s.workers}")
+    if s.executor not in EXECUTORS:
+        bad("executor", f"must be one of {', '.join(EXECUTORS)}, got {s.executor!r}")
+    if s.address is not None and s.executor != "ray":
+        bad("address", "is only used with executor = 'ray'")

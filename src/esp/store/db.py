@@ -13,6 +13,7 @@ import fcntl
 import json
 import math
 import os
+import signal
 import sqlite3
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,6 +24,23 @@ from esp.store.schema import SCHEMA_VERSION, TABLES
 
 DB_NAME = "run.db"
 LOCK_NAME = "lock"
+KILL_ENV = "ESP_KILL_AT"
+
+_kill_counts: dict[str, int] = {}
+
+
+def kill_point(name: str) -> None:
+    """Crash-test hook: with ESP_KILL_AT="NAME:N" (several comma-separated) in the
+    environment, the N-th time (from 1) this process reaches point NAME it kills itself
+    with SIGKILL, as a power cut or the OOM killer would. Without the variable: nothing."""
+    spec = os.environ.get(KILL_ENV)
+    if not spec:
+        return
+    _kill_counts[name] = count = _kill_counts.get(name, 0) + 1
+    for item in spec.split(","):
+        point, _, nth = item.partition(":")
+        if point == name and nth.strip() == str(count):
+            os.kill(os.getpid(), signal.SIGKILL)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -156,6 +174,7 @@ class RunStore:
     def finish_stage(self, stage_id: int) -> None:
         with self._conn:
             self._conn.execute("UPDATE stages SET finished = 1 WHERE id = ?", (stage_id,))
+            kill_point("db.finish_stage")
 
     # -- generations -------------------------------------------------------------------
     def write_generation(self, stage_id: int, stats: GenerationRow,
@@ -173,6 +192,7 @@ class RunStore:
                     (stage_id, stats.generation, ind.index, _dumps(ind.genome),
                      _finite(ind.fitness), ind.failure, ind.origin,
                      _dumps(list(ind.parents)), int(ind.evaluated)))
+            kill_point("db.write")
             self._conn.execute(
                 "INSERT OR REPLACE INTO champions VALUES (?, 'best', ?, ?, ?, ?)",
                 (stage_id, stats.generation, champion.index, _dumps(champion.genome),
