@@ -93,14 +93,25 @@ def test_bad_task_parameters_are_a_clear_failure(params):
 
 
 def test_the_cached_passive_twin_is_the_one_a_fresh_rollout_gives():
-    from esp.tasks import evaluate as evaluation
+    from esp.tasks import twins
 
     first = creatures.paddler(frequency=1.0)
     second = creatures.paddler(frequency=3.0)  # same body, other brain
-    evaluation._PASSIVE_CACHE.clear()
+    twins._SLACK_CACHE.clear()
     evaluate_genome(first, FORWARD)
     from_cache = evaluate_genome(second, FORWARD)
-    evaluation._PASSIVE_CACHE.clear()
+    twins._SLACK_CACHE.clear()
     fresh = evaluate_genome(second, FORWARD)
     assert from_cache == fresh
     assert from_cache.details["scenarios"][0]["passive_speed"] >= 0.0
+
+
+def test_a_body_held_in_one_posture_earns_nothing_whatever_it_does():
+    # Constant drive: the statue twin is the creature itself, so nothing it does while
+    # holding that posture (toppling, creeping, rolling) counts as locomotion.
+    held = creatures.paddler(frequency=2.0)
+    brain = tuple(dataclasses.replace(n, type="constant", params={"value": 0.8})
+                  if n.type == "sinusoidal" else n for n in held.brain)
+    ev = evaluate_genome(dataclasses.replace(held, brain=brain), FORWARD)
+    assert ev.failure is None
+    assert speed_of(ev) == 0.0

@@ -9,7 +9,6 @@ evaluated in physical simulation; a failure is a scored, recorded failure).
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -19,6 +18,7 @@ import numpy as np
 from esp.errors import EspError
 from esp.genome.codec import genome_from_dict
 from esp.genome.expand import DEFAULT_MAX_SEGMENTS
+from esp.tasks.twins import run_twins
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -84,32 +84,6 @@ def evaluate(genome_json: dict, request: EvalRequest) -> Evaluation:
     return evaluate_genome(genome, request)
 
 
-_PASSIVE_CACHE: OrderedDict = OrderedDict()
-_PASSIVE_CACHE_SIZE = 256
-
-
-def passive_twin(genome, request: EvalRequest, scenario, built, brain):
-    """The same creature with every muscle held slack: what it does by falling, rolling
-    or bouncing alone, which a task must not pay for.
-
-    With no activation a muscle exerts exactly zero force, so this rollout depends only
-    on the body and the scene, never on the brain; offspring that differ only in their
-    brains share it, so it is cached per process (the cached result is the one a fresh
-    rollout would give, bit for bit).
-    """
-    key = (request.task, tuple(sorted(request.params.items())), request.seed,
-           request.max_segments, scenario.name, genome.root, genome.segments, genome.joints)
-    if key in _PASSIVE_CACHE:
-        _PASSIVE_CACHE.move_to_end(key)
-        return _PASSIVE_CACHE[key]
-    slack = {n.id: 0.0 for n in genome.brain if n.type == "muscle"}
-    result = run_scenario(built, brain, scenario, drive=slack)
-    _PASSIVE_CACHE[key] = result
-    if len(_PASSIVE_CACHE) > _PASSIVE_CACHE_SIZE:
-        _PASSIVE_CACHE.popitem(last=False)
-    return result
-
-
 def evaluate_genome(genome, request: EvalRequest) -> Evaluation:
     """Fitness of an already decoded genome (see `evaluate`)."""
     try:
@@ -123,13 +97,13 @@ def evaluate_genome(genome, request: EvalRequest) -> Evaluation:
         if result.failure:
             return Evaluation(0.0, f"{scenario.name}: {result.failure}",
                               {"scenario": scenario.name})
-        passive = None
-        if task.passive_baseline:
-            passive = passive_twin(genome, request, scenario, built, brain)
-            if passive.failure:
-                return Evaluation(0.0, f"{scenario.name} (muscles slack): {passive.failure}",
+        twins = run_twins(task.twins, genome, request, scenario, built, brain, result,
+                          run_scenario)
+        for name, twin in twins.items():
+            if twin.failure:
+                return Evaluation(0.0, f"{scenario.name} ({name} twin): {twin.failure}",
                                   {"scenario": scenario.name})
-        score, info = task.score(params, scenario, result, built, passive)
+        score, info = task.score(params, scenario, result, built, twins)
         scores.append(float(score))
         figures.append({"scenario": scenario.name, "score": float(score), **info})
     return Evaluation(float(task.combine(params, scores)), None, {"scenarios": figures})

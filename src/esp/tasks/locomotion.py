@@ -4,15 +4,16 @@ Fitness interleaves an efficiency score into a discretised speed score:
     fitness = step * (floor(s / step) + e) / s_max
 s is the speed of the creature's centre of mass over the measured period, taken as
 straight-line horizontal displacement over time (so circling or jittering in place
-earns nothing), less the displacement the same creature makes with every muscle slack
-(its passive twin), capped at s_max; e in [0, 1] is efficiency, 1 / (1 + cost of
+earns nothing), less the larger displacement of its two twins (esp.tasks.twins: every muscle slack, and
+every muscle held at its mean activation), capped at s_max; e in [0, 1] is efficiency, 1 / (1 + cost of
 transport), with cost of transport = muscle work / (mass * g * distance). Speed is
 the primary factor; among creatures of about the same speed the efficient one wins.
 
 What cannot be cheated, and why:
-- measurement starts after `settle` seconds, and whatever distance the passive twin
-  covers (falling over, then rolling on as a rigid wheel, bouncing, solver artefacts)
-  is subtracted, so only travel the muscles produce is paid for;
+- measurement starts after `settle` seconds, and whatever distance a twin covers
+  (falling over, then rolling on as a rigid wheel, creeping down its own imbalance
+  with its muscles held, bouncing, solver artefacts) is subtracted, so only travel that
+  changing muscle activations produce is paid for;
 - a creature without working muscles cannot move on flat ground after settling;
 - limbs flung above the speed cap, non-finite states and MuJoCo warnings end the
   rollout as a failure (fitness 0), see esp.sim.rollout;
@@ -68,15 +69,16 @@ def horizontal_travel(result) -> tuple[float, np.ndarray]:
 class ForwardLocomotion(Task):
     name = "forward"
     Params = ForwardParams
-    passive_baseline = True
+    twins = ("slack", "statue")
 
     def scenarios(self, params: ForwardParams, rng: np.random.Generator):
         return [Scenario(name="flat", scene=Scene(), duration=params.duration,
                          settle=params.settle)]
 
-    def score(self, params: ForwardParams, scenario: Scenario, result, built, passive=None):
+    def score(self, params: ForwardParams, scenario: Scenario, result, built, twins=None):
         distance, delta = horizontal_travel(result)
-        passive_distance = horizontal_travel(passive)[0] if passive is not None else 0.0
+        passive_distance = max((horizontal_travel(t)[0] for t in (twins or {}).values()),
+                               default=0.0)
         distance = max(0.0, distance - passive_distance)
         speed = distance / scenario.duration
         mass = float(built.model.body_subtreemass[built.root_body])

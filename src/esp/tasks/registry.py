@@ -43,8 +43,8 @@ class Task(ABC):
 
     name: ClassVar[str]
     Params: ClassVar[type]
-    # Also roll out each scenario with every muscle slack and pass that to `score`.
-    passive_baseline: ClassVar[bool] = False
+    # Twin rollouts (esp.tasks.twins) each scenario also gets, passed to `score`.
+    twins: ClassVar[tuple[str, ...]] = ()
 
     def parse_params(self, values: Mapping[str, Any], source: str = "<task params>"):
         """Params from a plain mapping, with a clear error for unknown or bad values."""
@@ -68,10 +68,10 @@ class Task(ABC):
         """The scenarios one evaluation runs (all share one scene layout)."""
 
     @abstractmethod
-    def score(self, params, scenario: Scenario, result, built, passive=None
+    def score(self, params, scenario: Scenario, result, built, twins: Mapping | None = None
               ) -> tuple[float, dict]:
-        """Score of one scenario's rollout, and figures worth recording. `passive` is the
-        same scenario with every muscle slack, when the task asks for it."""
+        """Score of one scenario's rollout, and figures worth recording. `twins` maps each
+        twin the task asked for (see esp.tasks.twins) to its rollout."""
 
     def combine(self, params, scores: Sequence[float]) -> float:
         """One fitness from the scenario scores; the mean unless a task says otherwise."""
@@ -89,9 +89,33 @@ def register_task(cls: type[Task]) -> type[Task]:
     return cls
 
 
+_ENTRY_POINTS_LOADED = False
+
+
 def _load_builtin() -> None:
     # Imported for their registration side effect.
-    from esp.tasks import locomotion  # noqa: F401
+    from esp.tasks import locomotion, turning  # noqa: F401
+
+    global _ENTRY_POINTS_LOADED
+    if not _ENTRY_POINTS_LOADED:
+        _ENTRY_POINTS_LOADED = True
+        from importlib.metadata import entry_points
+
+        # Installed packages add tasks through the `esp.tasks` entry point group.
+        for ep in entry_points(group="esp.tasks"):
+            ep.load()
+
+
+def load_plugins(modules: Sequence[str], source: str = "--plugin") -> None:
+    """Import user modules that register tasks with `register_task` (importing twice is
+    harmless: Python imports a module once)."""
+    import importlib
+
+    for name in modules:
+        try:
+            importlib.import_module(name)
+        except ImportError as err:
+            raise InputError(source, name, f"cannot import plugin module: {err}") from None
 
 
 def get_task(name: str, source: str = "<argument>") -> Task:

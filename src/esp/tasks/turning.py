@@ -1,0 +1,130 @@
+"""LEFT TURN and RIGHT TURN (paper sections 4.2 and 4.3).
+
+"The fitness function rewarding the ability to rotate counterclockwise while largely
+maintaining position" (4.2), and clockwise in the same way (4.3).
+
+Heading. The creature's heading psi(t) is the angle about the world vertical of one
+horizontal reference axis fixed in the root segment: of the root's own x and y axes, the
+one more nearly horizontal when measurement starts (a creature resting on its side still
+has a well defined heading). psi is unwrapped frame by frame, so several whole turns add
+up. `heading_angles` computes it; the light tasks steer by the same definition.
+
+Fitness, for sign d = +1 (LEFT TURN, counter-clockwise seen from above) or -1 (RIGHT TURN):
+    rotation  = d * (psi(end) - psi(start))                    radians, after settling
+    passive   = max(0, d * rotation of the passive twin)       the same body, muscles slack
+    rate      = clip((rotation - passive) / duration, 0, max_rate)   rad/s
+    drift     = horizontal displacement of the centre of mass, in body lengths
+    keep      = 1 / (1 + (drift / drift_tolerance)^2)
+    fitness   = keep * rate / max_rate                          in [0, 1]
+What cannot be cheated: rotation the passive twin makes (toppling, rolling away) is
+subtracted, so a creature is never paid for spinning as it falls; turning in a wide
+circle while walking pays little because of `keep`; a wrong-way turn scores 0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from esp.sim.world import Scene
+from esp.tasks.locomotion import horizontal_travel
+from esp.tasks.registry import Scenario, Task, register_task
+
+
+@dataclass(frozen=True, kw_only=True)
+class TurnParams:
+    """duration: measured seconds. settle: seconds before measurement starts.
+    max_rate: rotation rate in rad/s that earns full marks (0.5 rad/s: a turn in 12.6 s).
+    drift_tolerance: centre-of-mass travel, in body lengths, that halves the score."""
+
+    duration: float = 10.0
+    settle: float = 1.0
+    max_rate: float = 0.5
+    drift_tolerance: float = 0.5
+
+
+def _rotate(quat: np.ndarray, axis: int) -> np.ndarray:
+    """Column `axis` of each rotation matrix of unit quaternions [F, 4] (w, x, y, z)."""
+    w, x, y, z = (quat[:, k] for k in range(4))
+    if axis == 0:
+        return np.stack([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)], 1)
+    return np.stack([2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)], 1)
+
+
+def reference_axis(quat0: np.ndarray) -> int:
+    """0 or 1: the root axis (x or y) more nearly horizontal in the pose `quat0` [4]."""
+    q = np.asarray(quat0, np.float64)[None, :]
+    return 0 if abs(_rotate(q, 0)[0, 2]) <= abs(_rotate(q, 1)[0, 2]) else 1
+
+
+def heading_angles(root_quat: np.ndarray, axis: int) -> np.ndarray:
+    """Unwrapped heading (rad, counter-clockwise from world +x) of root axis `axis` for
+    each frame's root quaternion [F, 4]."""
+    v = _rotate(np.asarray(root_quat, np.float64), axis)
+    return np.unwrap(np.arctan2(v[:, 1], v[:, 0]))
+
+
+def measured_rotation(result, settle: float) -> float:
+    """Heading change (rad, counter-clockwise positive) from the first frame at or after
+    `settle` seconds to the last frame."""
+    times = np.asarray(result.times)
+    start = int(np.searchsorted(times, settle - 1e-9))
+    if start >= len(times) - 1:
+        return 0.0
+    quat = np.asarray(result.root_quat)[start:]
+    psi = heading_angles(quat, reference_axis(quat[0]))
+    return float(psi[-1] - psi[0])
+
+
+def turn_fitness(rotation: float, passive: float, drift: float, duration: float,
+                 params: TurnParams) -> float:
+    """keep * clip((rotation - max(0, passive)) / duration, 0, max_rate) / max_rate, with
+    keep = 1 / (1 + (drift / drift_tolerance)^2); rotations already signed for the task."""
+    if duration <= 0 or params.max_rate <= 0:
+        return 0.0
+    rate = min(max((rotation - max(0.0, passive)) / duration, 0.0), params.max_rate)
+    tol = max(params.drift_tolerance, 1e-9)
+    keep = 1.0 / (1.0 + (drift / tol) ** 2)
+    return keep * rate / params.max_rate
+
+
+class _Turn(Task):
+    Params = TurnParams
+    passive_baseline = True
+    direction: float = 1.0
+
+    def scenarios(self, params: TurnParams, rng: np.random.Generator):
+        return [Scenario(name="flat", scene=Scene(), duration=params.duration,
+                         settle=params.settle)]
+
+    def score(self, params: TurnParams, scenario: Scenario, result, built, passive=None):
+        rotation = self.direction * measured_rotation(result, scenario.settle)
+        passive_rotation = (self.direction * measured_rotation(passive, scenario.settle)
+                            if passive is not None else 0.0)
+        length = max(float(built.plan.body_length), 1e-6)
+        drift = horizontal_travel(result)[0] / length
+        fitness = turn_fitness(rotation, passive_rotation, drift, scenario.duration, params)
+        return fitness, {
+            "rotation": rotation,
+            "passive_rotation": passive_rotation,
+            "turns": rotation / (2 * math.pi),
+            "drift_body_lengths": drift,
+        }
+
+
+@register_task
+class LeftTurn(_Turn):
+    """Counter-clockwise rotation about the vertical, seen from above (section 4.2)."""
+
+    name = "left_turn"
+    direction = 1.0
+
+
+@register_task
+class RightTurn(_Turn):
+    """Clockwise rotation about the vertical, seen from above (section 4.3)."""
+
+    name = "right_turn"
+    direction = -1.0
