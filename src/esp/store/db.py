@@ -4,6 +4,9 @@ WAL journal mode with synchronous=FULL: a committed generation survives a crash 
 loss, and a generation is written in one transaction, so it is wholly recorded or absent.
 Only one process may write a run: the writer holds an exclusive fcntl lock on RUN/lock for
 as long as the store is open. Readers (`esp show`) open the database read-only.
+A new database is built as run.db.new and renamed into place, so run.db is never
+half-made; a folder holding only such leftovers of a killed creation counts as empty.
+Crash tests choose kill moments with `kill_point` (see there).
 The store knows nothing of evolution; it takes and returns plain rows.
 """
 
@@ -24,6 +27,7 @@ from esp.store.schema import SCHEMA_VERSION, TABLES
 
 DB_NAME = "run.db"
 LOCK_NAME = "lock"
+NEW_DB_NAME = "run.db.new"
 KILL_ENV = "ESP_KILL_AT"
 
 _kill_counts: dict[str, int] = {}
@@ -91,11 +95,18 @@ class RunStore:
         """A new run in `folder` (created if missing; refused if it holds anything).
         kind: what made the run ("evolve"; the ESP runner uses its own), for `esp resume`."""
         folder = Path(folder)
-        if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
+        # A creation killed before run.db appeared leaves only these: start afresh.
+        leftovers = {LOCK_NAME, NEW_DB_NAME}
+        if folder.exists() and (not folder.is_dir()
+                                or any(p.name not in leftovers for p in folder.iterdir())):
             raise RunError(f"{folder}: folder exists and is not empty; choose another --out")
         folder.mkdir(parents=True, exist_ok=True)
         lock_fd = _lock(folder)
-        conn = _connect(folder / DB_NAME)
+        # Build the database under another name and rename it into place: run.db exists
+        # only once it is complete, whenever the process is killed.
+        new = folder / NEW_DB_NAME
+        new.unlink(missing_ok=True)
+        conn = sqlite3.connect(new)
         with conn:
             for statement in TABLES.split(";"):
                 if statement.strip():
@@ -105,6 +116,11 @@ class RunStore:
                 ("kind", kind),
                 ("settings", _dumps(settings)),
             ])
+        conn.close()
+        _fsync(new)
+        os.replace(new, folder / DB_NAME)
+        _fsync(folder)
+        conn = _connect(folder / DB_NAME)
         return cls(folder, conn, lock_fd)
 
     @classmethod
@@ -259,6 +275,14 @@ def _connect(path: Path) -> sqlite3.Connection:
     conn.execute("PRAGMA synchronous = FULL")
     conn.execute("PRAGMA foreign_keys = ON")
     return conn
+
+
+def _fsync(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
 
 
 def _lock(folder: Path) -> int:
