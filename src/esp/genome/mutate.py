@@ -73,19 +73,41 @@ class Permissions:
 
 
 def locked_parts(g: Genome) -> dict[tuple[str, int], object]:
-    """Every locked element by (group, id): these must come out of any operator unchanged."""
+    """Every locked element by (group, id): these must come out of any operator unchanged.
+    Also ("sigma", id): the wires a sigma node has from locked nodes (an encapsulated
+    skill's control of a muscle or of an earlier skill; section 3.2), in order."""
     out: dict[tuple[str, int], object] = {}
     for group in ("segments", "joints", "muscles", "photoreceptors", "brain"):
         for e in getattr(g, group):
             if e.locked:
                 out[(group, e.id)] = e
+    locked = {n.id for n in g.brain if n.locked}
+    for n in g.brain:
+        if n.type == "sigma" and any(x in locked for x in n.inputs):
+            out[("sigma", n.id)] = tuple(x for x in n.inputs if x in locked)
     return out
 
 
 def _keeps_locks(g: Genome, locks: dict) -> bool:
-    index = {(group, e.id): e for group in ("segments", "joints", "muscles", "photoreceptors",
-                                            "brain") for e in getattr(g, group)}
-    return all(index.get(k) == v for k, v in locks.items())
+    now = locked_parts(g)
+    for k, v in locks.items():
+        if k[0] == "sigma":
+            # New wires may join a sigma node; the protected ones stay, in order.
+            have = iter(now.get(k, ()))
+            if not all(x in have for x in v):
+                return False
+        elif now.get(k) != v:
+            return False
+    return True
+
+
+def _free_slots(g: Genome, n: BrainNode) -> list[int]:
+    """Input slots an operator may remove or rewire: a sigma node's wires from locked
+    nodes are protected."""
+    if n.type != "sigma":
+        return list(range(len(n.inputs)))
+    locked = {x.id for x in g.brain if x.locked}
+    return [k for k, src in enumerate(n.inputs) if src not in locked]
 
 
 def accept(candidate: Genome, locks: dict, limits: MorphologyLimits) -> Genome | None:
@@ -195,7 +217,7 @@ def op_add_node(g, rng, perms, limits):
         if target is not None:
             slot = int(rng.integers(_input_limit(target, limits)))
             ins = list(target.inputs)
-            if slot < len(ins):
+            if slot < len(ins) and slot in _free_slots(g, target):
                 ins[slot] = nid
             else:
                 ins.append(nid)
@@ -222,19 +244,19 @@ def op_add_wire(g, rng, perms, limits):
 
 
 def op_remove_wire(g, rng, perms, limits):
-    target = _pick(rng, [n for n in g.brain if not n.locked and n.inputs
+    target = _pick(rng, [n for n in g.brain if not n.locked and _free_slots(g, n)
                          and n.type != "muscle"])
     if target is None:
         return None
-    k = int(rng.integers(len(target.inputs)))
+    k = _pick(rng, _free_slots(g, target))
     return _set_node(g, replace(target, inputs=target.inputs[:k] + target.inputs[k + 1:]))
 
 
 def op_rewire(g, rng, perms, limits):
-    target = _pick(rng, [n for n in g.brain if not n.locked and n.inputs])
+    target = _pick(rng, [n for n in g.brain if not n.locked and _free_slots(g, n)])
     if target is None:
         return None
-    k = int(rng.integers(len(target.inputs)))
+    k = _pick(rng, _free_slots(g, target))
     source = _pick(rng, [n.id for n in g.brain])
     ins = list(target.inputs)
     ins[k] = source
