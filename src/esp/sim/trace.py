@@ -69,6 +69,17 @@ def _static(built, genome: Genome | None) -> dict:
         out["brain"] = [{"id": n.id, "type": n.type, "inputs": list(n.inputs)}
                         for n in genome.brain]
         out["pandemonium"] = [list(g) for g in genome.pandemonium]
+        out["skills"] = [{"name": k.name, "sigma": k.sigma} for k in genome.skills]
+    return out
+
+
+def _winner_names(result: RolloutResult, genome: Genome | None) -> list[list]:
+    # Per frame and pandemonium group: the skill in control, None when none is active.
+    groups = genome.pandemonium if genome is not None else ()
+    out = []
+    for row in np.asarray(result.winners).tolist():
+        out.append([None if w < 0 else (groups[g][w] if g < len(groups) else str(w))
+                    for g, w in enumerate(row)])
     return out
 
 
@@ -76,6 +87,7 @@ def trace_to_dict(result: RolloutResult, built, genome: Genome | None = None,
                   meta: dict | None = None) -> dict:
     """The trace document of one rollout (JSON-ready: plain lists, numbers, strings)."""
     frames = []
+    winners = _winner_names(result, genome)
     for f, t in enumerate(result.times):
         pose = np.concatenate([result.xpos[f], result.xquat[f]], axis=1)
         contacts = [[s, round(float(v), DIGITS)] for s, v in enumerate(result.floor_force[f])
@@ -90,7 +102,7 @@ def trace_to_dict(result: RolloutResult, built, genome: Genome | None = None,
             "nodes": _r(result.outputs[f]),
             "lights": _r(result.light_positions[f]),
             "contacts": contacts,
-            "winners": result.winners[f].tolist(),
+            "winners": winners[f],
         })
     return {
         "schema": SCHEMA,
