@@ -108,7 +108,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 # Further command groups live in their own modules: each has
 # `add_commands(subparsers, handlers)` adding its parsers and handler functions.
-COMMAND_MODULES: tuple[str, ...] = ("esp.commands.viewer",)
+COMMAND_MODULES: tuple[str, ...] = ("esp.commands.viewer", "esp.commands.method")
 
 _COMMANDS: dict[str, Any] = {}
 

@@ -11,13 +11,14 @@ up. `heading_angles` computes it; the light tasks steer by the same definition.
 
 Fitness, for sign d = +1 (LEFT TURN, counter-clockwise seen from above) or -1 (RIGHT TURN):
     rotation  = d * (psi(end) - psi(start))                    radians, after settling
-    passive   = max(0, d * rotation of the passive twin)       the same body, muscles slack
+    passive   = max(0, d * rotation of each twin)              esp.tasks.twins: the same body
+                                                               with muscles slack / held still
     rate      = clip((rotation - passive) / duration, 0, max_rate)   rad/s
     drift     = horizontal displacement of the centre of mass, in body lengths
     keep      = 1 / (1 + (drift / drift_tolerance)^2)
     fitness   = keep * rate / max_rate                          in [0, 1]
-What cannot be cheated: rotation the passive twin makes (toppling, rolling away) is
-subtracted, so a creature is never paid for spinning as it falls; turning in a wide
+What cannot be cheated: rotation either twin makes (toppling, rolling away, creeping on
+a held posture) is subtracted, so a creature is never paid for spinning as it falls; turning in a wide
 circle while walking pays little because of `keep`; a wrong-way turn scores 0.
 """
 
@@ -92,17 +93,17 @@ def turn_fitness(rotation: float, passive: float, drift: float, duration: float,
 
 class _Turn(Task):
     Params = TurnParams
-    passive_baseline = True
+    twins = ("slack", "statue")
     direction: float = 1.0
 
     def scenarios(self, params: TurnParams, rng: np.random.Generator):
         return [Scenario(name="flat", scene=Scene(), duration=params.duration,
                          settle=params.settle)]
 
-    def score(self, params: TurnParams, scenario: Scenario, result, built, passive=None):
+    def score(self, params: TurnParams, scenario: Scenario, result, built, twins=None):
         rotation = self.direction * measured_rotation(result, scenario.settle)
-        passive_rotation = (self.direction * measured_rotation(passive, scenario.settle)
-                            if passive is not None else 0.0)
+        passive_rotation = max((self.direction * measured_rotation(t, scenario.settle)
+                                for t in (twins or {}).values()), default=0.0)
         length = max(float(built.plan.body_length), 1e-6)
         drift = horizontal_travel(result)[0] / length
         fitness = turn_fitness(rotation, passive_rotation, drift, scenario.duration, params)

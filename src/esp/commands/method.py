@@ -1,0 +1,246 @@
+"""Commands of the ESP method (paper section 3): syllabus runs, picks, skill-level traces.
+
+Adds `esp pick` and `esp syllabus show`, and extends three core commands:
+- `esp evolve --syllabus FILE [--pick best|ask] [--candidates K] [--plugin MODULE]`
+  runs a syllabus (esp.method.runner); `--plugin` also works with a plain `--task`;
+- `esp resume RUN` continues a syllabus run as well as a plain one;
+- `esp trace GENOME --drive SKILL=VALUE ... [--scene FILE]` holds skills' sigma nodes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import fields
+from pathlib import Path
+from typing import Any
+
+from esp.errors import InputError, RunError
+
+
+def _drive(text: str) -> tuple[str, float]:
+    name, sep, value = text.rpartition("=")
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(f"expected SKILL=VALUE, got {text!r}")
+    try:
+        v = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{name}: expected a number, got {value!r}") from None
+    if not 0.0 <= v <= 1.0:
+        raise argparse.ArgumentTypeError(f"{name}: a sigma value is in [0, 1], got {v}")
+    return name, v
+
+
+def add_commands(sub, handlers: dict[str, Any]) -> None:
+    p = sub.choices["evolve"]
+    p.add_argument("--syllabus", help="run a syllabus: a built-in name (turns) or a TOML file")
+    p.add_argument("--pick", choices=("best", "ask"), default="best",
+                   help="after each stage take the champion (best) or pause for `esp pick`")
+    p.add_argument("--candidates", type=int, default=5,
+                   help="candidates offered per stage with --pick ask")
+    p.add_argument("--plugin", action="append", default=[], metavar="MODULE",
+                   help="import a module that registers tasks (repeatable)")
+    p = sub.choices["trace"]
+    p.add_argument("--drive", type=_drive, action="append", default=[], metavar="SKILL=VALUE",
+                   help="hold a learned skill's sigma node at VALUE (repeatable)")
+    p.add_argument("--scene", type=Path, help="scene file (JSON or TOML, docs/scene.md)")
+    p.add_argument("--plugin", action="append", default=[], metavar="MODULE",
+                   help="import a module that registers tasks (repeatable)")
+
+    p = sub.add_parser("pick", help="choose the candidate a paused syllabus stage goes on with")
+    p.add_argument("run", type=Path)
+    p.add_argument("--stage", required=True, help="skill name of the paused stage")
+    p.add_argument("--candidate", type=int, required=True, help="candidate number")
+
+    p = sub.add_parser("syllabus", help="inspect syllabus files")
+    ssub = p.add_subparsers(dest="syllabus_command", required=True,
+                            parser_class=type(p))
+    s = ssub.add_parser("show", help="print the skill graph (figure 5) and write an SVG")
+    s.add_argument("file", help="built-in name or TOML file")
+    s.add_argument("--svg", type=Path, help="SVG output (default: <name>.svg)")
+    s.add_argument("--plugin", action="append", default=[], metavar="MODULE")
+
+    core_evolve, core_resume, core_trace = (handlers["evolve"], handlers["resume"],
+                                            handlers["trace"])
+    handlers["evolve"] = lambda args: cmd_evolve(args, core_evolve)
+    handlers["resume"] = lambda args: cmd_resume(args, core_resume)
+    handlers["trace"] = lambda args: cmd_trace(args, core_trace)
+    handlers["pick"] = cmd_pick
+    handlers["syllabus"] = cmd_syllabus
+
+
+# -- evolve / resume -------------------------------------------------------------------------
+def _flag_overrides(args: argparse.Namespace) -> dict[str, Any]:
+    from esp.evolve.settings import EvolutionSettings
+
+    names = {f.name for f in fields(EvolutionSettings)}
+    out: dict[str, Any] = {}
+    mutation = {k.split(".", 1)[1]: v for k, v in vars(args).items()
+                if k.startswith("mutation.")}
+    for key, value in vars(args).items():
+        if key in names:
+            out[key] = value
+    if mutation:
+        out["mutation"] = mutation
+    if args.params:
+        out["task_params"] = dict(args.params)
+    return out
+
+
+def cmd_evolve(args: argparse.Namespace, core) -> int:
+    from esp.tasks.registry import load_plugins
+
+    load_plugins(args.plugin)
+    if not args.syllabus:
+        return core(args)
+    from esp.evolve.settings import EvolutionSettings, load_settings, settings_to_dict
+    from esp.method.runner import RunPlan, create_run
+    from esp.method.syllabus import load_syllabus
+
+    overrides = _flag_overrides(args)
+    if "task" in overrides:
+        raise InputError("<argument>", "task", "a syllabus names each stage's task; "
+                         "give --task or --syllabus, not both")
+    if args.candidates < 1:
+        raise InputError("<argument>", "candidates", "must be at least 1")
+    if "mutation" in overrides:
+        base = load_settings(args.settings) if args.settings else EvolutionSettings()
+        overrides["mutation"] = {**settings_to_dict(base)["mutation"], **overrides["mutation"]}
+    syllabus = load_syllabus(args.syllabus, args.plugin)
+    base = settings_to_dict(load_settings(args.settings)) if args.settings else {}
+    plan = RunPlan(syllabus=syllabus, base=base, overrides=overrides, pick=args.pick,
+                   candidates=args.candidates, plugins=tuple(args.plugin))
+    import time
+
+    out = args.out or Path("runs") / f"{syllabus.name}-{time.strftime('%Y%m%d-%H%M%S')}"
+    store = create_run(out, plan)
+    return _run(store, plan)
+
+
+def cmd_resume(args: argparse.Namespace, core) -> int:
+    from esp.method.runner import KIND, plan_from_dict
+    from esp.store.db import RunStore
+
+    with RunStore.open(args.run, write=False) as peek:
+        kind = peek.kind()
+    if kind != KIND:
+        return core(args)
+    store = RunStore.open(args.run, write=True)
+    try:
+        plan = plan_from_dict(store.settings(), str(args.run / "run.db"))
+        if args.workers is not None:
+            if args.workers < 1:
+                raise InputError("<argument>", "workers", "must be at least 1")
+            from dataclasses import replace
+
+            plan = replace(plan, overrides={**plan.overrides, "workers": args.workers})
+    except BaseException:
+        store.close()
+        raise
+    return _run(store, plan)
+
+
+def _run(store, plan) -> int:
+    from esp.evolve.executors import make_executor
+    from esp.method.runner import run_syllabus, stage_settings
+    from esp.progress import Progress
+
+    first = stage_settings(plan, 0, 1)
+    folder = store.folder
+    executor = None
+    progress: list = [None]
+
+    def on_stage(name: str, generations: int) -> None:
+        if progress[0] is not None:
+            progress[0].close()
+        print(f"stage {name}", file=sys.stderr)
+        progress[0] = Progress(generations)
+
+    try:
+        kind = getattr(first, "executor", "process")
+        if kind == "process":
+            executor = make_executor(first.workers)
+        else:
+            executor = make_executor(first.workers, kind, getattr(first, "address", None))
+        outcome = run_syllabus(store, plan, executor=executor, on_stage=on_stage,
+                               on_generation=lambda row: progress[0].update(row))
+    except KeyboardInterrupt:
+        print(f"esp: interrupted; the run keeps every finished generation. "
+              f"Continue with: esp resume {folder}", file=sys.stderr)
+        return 130
+    finally:
+        if progress[0] is not None:
+            progress[0].close()
+        if executor is not None:
+            executor.close()
+        store.close()
+    for s in outcome.stages:
+        print(f"{s['skill']}: encapsulated, fitness {s['fitness']:.6g} with its sigma at 1")
+    if outcome.status == "paused":
+        print(f"stage {outcome.waiting!r} finished; candidates are in "
+              f"{folder}/picks/. Choose with: esp pick {folder} --stage "
+              f"'{outcome.waiting}' --candidate N, then: esp resume {folder}")
+        return 0
+    print(f"syllabus finished; final creature written to {outcome.final}")
+    return 0
+
+
+# -- pick ------------------------------------------------------------------------------------
+def cmd_pick(args: argparse.Namespace) -> int:
+    from esp.method.runner import KIND, pick, plan_from_dict
+    from esp.store.db import RunStore
+
+    with RunStore.open(args.run, write=True) as store:
+        if store.kind() != KIND:
+            raise RunError(f"{args.run}: not a syllabus run")
+        plan = plan_from_dict(store.settings(), str(args.run / "run.db"))
+        entry = pick(store, plan, args.stage, args.candidate)
+    print(f"picked candidate {args.candidate} (fitness {entry['fitness']:.6g}) for "
+          f"{args.stage!r}; continue with: esp resume {args.run}")
+    return 0
+
+
+# -- syllabus show ---------------------------------------------------------------------------
+def cmd_syllabus(args: argparse.Namespace) -> int:
+    from esp.method.graph import syllabus_svg, syllabus_text
+    from esp.method.syllabus import load_syllabus
+
+    syllabus = load_syllabus(args.file, args.plugin)
+    print(syllabus_text(syllabus))
+    out = args.svg or Path(f"{syllabus.name}.svg")
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text(syllabus_svg(syllabus), encoding="utf-8")
+    tmp.replace(out)
+    print(f"graph written to {out}")
+    return 0
+
+
+# -- trace -----------------------------------------------------------------------------------
+def cmd_trace(args: argparse.Namespace, core) -> int:
+    from esp.tasks.registry import load_plugins
+
+    load_plugins(args.plugin)
+    if not args.drive and args.scene is None:
+        return core(args)
+    import json
+
+    from esp.genome.codec import load_genome
+    from esp.method.control import drive_nodes, trace_document
+    from esp.sim.scenefile import load_scene_file
+    from esp.tasks.evaluate import EvalRequest
+
+    genome = load_genome(args.genome)
+    drive = dict(args.drive)
+    drive_nodes(genome, drive)  # unknown skill names fail before anything runs
+    scene = load_scene_file(args.scene) if args.scene is not None else None
+    request = EvalRequest(task=args.task, params=dict(args.params))
+    doc = trace_document(genome, request, drive, scene,
+                         meta={"genome": str(args.genome),
+                               "scene_file": str(args.scene) if args.scene else None})
+    tmp = args.out.with_name(args.out.name + ".tmp")
+    tmp.write_text(json.dumps(doc, allow_nan=False))
+    tmp.replace(args.out)
+    failure = doc["summary"]["failure"]
+    held = ", ".join(f"{k}={v:g}" for k, v in drive.items()) or "no skill held"
+    print(f"trace ({held}) written to {args.out}" + (f" (failed: {failure})" if failure else ""))
+    return 0

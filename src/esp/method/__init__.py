@@ -1,0 +1,1 @@
+"""The ESP method (paper section 3): syllabus, encapsulation, pandemonium, stage runner."""

@@ -1,0 +1,122 @@
+"""Skill-level control of a finished creature (paper sections 3.2 and 4).
+
+An encapsulated skill is switched on "as a unit by using the controlling sigma node just
+as if it were a single muscle". Here a skill's sigma node is held at a value for a whole
+rollout (`--drive SKILL=VALUE`): the paper's user-controlled demonstrations, the fitness
+of an encapsulated champion, and the locomotion direction all come from such rollouts.
+
+Locomotion direction: the creature runs FORWARD LOCOMOTION with its sigma held at 1 on
+flat ground; the horizontal centre-of-mass displacement over the measured period, as an
+angle from the root segment's own x axis projected onto the floor at measurement start,
+is stored as (cos, sin) in `genome.locomotion_direction` (for a creature standing
+upright: the unit (x, y) of travel in the root frame). `locomotion_heading` turns it back
+into a world heading at any frame, which is what the light tasks steer by.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+from esp.errors import EspError
+from esp.genome.types import Genome
+from esp.method.encapsulate import sigma_of
+from esp.tasks.evaluate import EvalRequest, Evaluation, prepare, run_scenario
+from esp.tasks.turning import heading_angles
+from esp.tasks.twins import run_twins
+
+
+def drive_nodes(genome: Genome, drive: Mapping[str, float]) -> dict[int, float]:
+    """Skill name -> held value, as sigma node id -> held value (InputError if unknown)."""
+    return {sigma_of(genome, name): float(v) for name, v in drive.items()}
+
+
+def evaluate_driven(genome: Genome, request: EvalRequest,
+                    drive: Mapping[str, float]) -> Evaluation:
+    """esp.tasks.evaluate.evaluate_genome with skill sigma nodes held (`drive`)."""
+    nodes = drive_nodes(genome, drive)
+    try:
+        task, params, scenarios, built, brain = prepare(genome, request)
+    except EspError as err:
+        return Evaluation(0.0, f"not expressible: {err}", {})
+    scores, figures = [], []
+    for scenario in scenarios:
+        result = run_scenario(built, brain, scenario, drive=nodes)
+        if result.failure:
+            return Evaluation(0.0, f"{scenario.name}: {result.failure}",
+                              {"scenario": scenario.name})
+        twins = run_twins(task.twins, genome, request, scenario, built, brain, result,
+                          run_scenario)
+        for name, twin in twins.items():
+            if twin.failure:
+                return Evaluation(0.0, f"{scenario.name} ({name} twin): {twin.failure}", {})
+        score, info = task.score(params, scenario, result, built, twins)
+        scores.append(float(score))
+        figures.append({"scenario": scenario.name, "score": float(score), **info})
+    return Evaluation(float(task.combine(params, scores)), None, {"scenarios": figures})
+
+
+def root_x_heading(root_quat: np.ndarray) -> np.ndarray:
+    """Unwrapped angle (rad, counter-clockwise from world +x) of the root's x axis
+    projected onto the floor, per frame."""
+    return heading_angles(root_quat, 0)
+
+
+def measure_locomotion_direction(genome: Genome, skill: str, params: Mapping | None = None,
+                                 seed: int = 0) -> tuple[float, float] | None:
+    """(cos, sin) of the travel direction relative to the root's x heading with `skill`
+    held at 1 on the forward task; None if the creature does not move or fails."""
+    request = EvalRequest(task="forward", params=dict(params or {}), seed=seed)
+    _, _, scenarios, built, brain = prepare(genome, request)
+    scenario = scenarios[0]
+    result = run_scenario(built, brain, scenario, drive=drive_nodes(genome, {skill: 1.0}))
+    if result.failure:
+        return None
+    delta = np.asarray(result.com[-1][:2]) - np.asarray(result.settled_com[:2])
+    if float(np.hypot(*delta)) < 1e-6:
+        return None
+    start = int(np.searchsorted(np.asarray(result.times), scenario.settle - 1e-9))
+    start = min(start, len(result.times) - 1)
+    psi0 = float(root_x_heading(result.root_quat[start:start + 1])[0])
+    angle = math.atan2(float(delta[1]), float(delta[0])) - psi0
+    return (math.cos(angle), math.sin(angle))
+
+
+def locomotion_heading(root_quat: np.ndarray, direction: tuple[float, float]) -> np.ndarray:
+    """World heading (rad) of the locomotion direction at each frame's root pose."""
+    return root_x_heading(root_quat) + math.atan2(direction[1], direction[0])
+
+
+def trace_document(genome: Genome, request: EvalRequest, drive: Mapping[str, float] | None
+                   = None, scene_file=None, meta: Mapping | None = None) -> dict:
+    """The trace of the task's first scenario, skills held by `drive`; a scene file
+    (esp.sim.scenefile.SceneFile) replaces the scene, start pose and duration."""
+    from dataclasses import replace as _replace
+
+    from esp.body.mjcf import build_model
+    from esp.sim.scenefile import apply_start_pose
+    from esp.sim.trace import trace_to_dict
+
+    task, params, scenarios, built, brain = prepare(genome, request)
+    scenario = scenarios[0]
+    if scene_file is not None:
+        scenario = _replace(
+            scenario, scene=scene_file.scene, light_paths=scene_file.light_paths,
+            duration=scene_file.duration if scene_file.duration is not None
+            else scenario.duration,
+            settle=scene_file.settle if scene_file.settle is not None else scenario.settle)
+        built = build_model(built.plan, scenario.scene, built.physics)
+        apply_start_pose(built.model, scene_file.start_position, scene_file.start_yaw)
+    nodes = drive_nodes(genome, drive or {})
+    result = run_scenario(built, brain, scenario, drive=nodes)
+    info = {"task": request.task, "params": dict(request.params), "scenario": scenario.name,
+            "drive": dict(drive or {}), "failure": result.failure, **dict(meta or {})}
+    if not result.failure and scene_file is None:
+        twins = run_twins(task.twins, genome, request, scenario, built, brain, result,
+                          run_scenario)
+        score, figures = task.score(params, scenario, result, built, twins)
+        info["score"] = float(score)
+        info["figures"] = figures
+    return trace_to_dict(result, built, genome, info)

@@ -1,0 +1,147 @@
+"""Encapsulation of a learned skill (paper section 3.2, figure 6).
+
+`encapsulate(genome, name, groups)` turns the brain that just learned skill `name` into
+one where that skill is preserved and can be switched on and off as a unit:
+
+1. The skill's nodes are the internal (non-special) brain nodes not locked before this
+   stage. They are locked: no later mutation may change, remove or rewire them.
+2. Every muscle effector reads its activation through a muscle sigma node of its own
+   (created once, the first time that muscle is encapsulated), so later skills can share
+   control of the muscle. The effector itself is locked.
+3. A new skill sigma node (sum of its inputs, clipped to [0, 1]; none yet) is added.
+4. Every wire into a sigma node that this stage made (any input that is not the gate of
+   an earlier skill: wires from the skill's nodes, and also wires this stage laid from
+   sensors or earlier skills' nodes straight into muscles) gets a new multiply node
+   inserted, multiply(source, skill sigma): s' = sigma * s. The gates are locked.
+   Because effectors now read only sigma nodes, these are all the wires leaving the skill.
+5. Genes present now are locked: every muscle and photoreceptor (the skill may rely on
+   them; new ones may still be added where the syllabus allows) and, with `lock_body`
+   (every skill; the runner passes it from the first on), every segment and joint.
+6. `Skill(name, sigma, nodes)` is appended to `genome.skills` (nodes: the skill's nodes
+   and its gates) and `genome.pandemonium` becomes the syllabus groups restricted to the
+   skills learned so far (groups of fewer than two are left out until complete).
+
+Sigma nodes stay unlocked so later stages may wire into them (esp.genome.mutate keeps
+every wire a sigma node has from a locked node).
+
+Latency. The brain updates synchronously, one step per node (docs/architecture.md), so a
+signal that went skill node -> muscle now goes skill node -> gate -> muscle sigma ->
+muscle: two brain steps more for the first skill, one (the gate) for a later skill whose
+muscles already sit behind sigma nodes. With sigma held at 1 both inserted nodes are exact
+identities on [0, 1] (x * 1 = x, clip(x) = x), so the encapsulated brain, fed the same
+sensor readings, gives bit for bit the muscle signals of the original brain
+`latency(genome)` steps later; closed loop it is bit-identical to the original
+brain with those identity nodes on the same wires. tests/method prove both.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+
+from esp.brain.nodes import NODE_TYPES
+from esp.errors import InputError
+from esp.genome.types import BrainNode, Genome, Skill
+
+
+def skill_node_ids(genome: Genome) -> list[int]:
+    """The nodes that compute the skill being learned: unlocked and not special."""
+    return [n.id for n in genome.brain if not n.locked and not NODE_TYPES[n.type].special]
+
+
+def gate_ids(genome: Genome) -> set[int]:
+    """Every earlier skill's gates: its multiply nodes that read its own sigma second."""
+    by_id = {n.id: n for n in genome.brain}
+    out = set()
+    for skill in genome.skills:
+        for nid in skill.nodes:
+            n = by_id.get(nid)
+            if n is not None and n.type == "multiply" and n.inputs[1:2] == (skill.sigma,):
+                out.add(nid)
+    return out
+
+
+def muscle_sigma_ids(genome: Genome) -> set[int]:
+    """Sigma nodes that stand in front of a muscle effector."""
+    sigmas = {n.id for n in genome.brain if n.type == "sigma"}
+    return {n.inputs[0] for n in genome.brain
+            if n.type == "muscle" and n.inputs and n.inputs[0] in sigmas}
+
+
+def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
+                lock_body: bool = True) -> Genome:
+    """The genome with the skill just learned encapsulated as `name` (module docstring)."""
+    if any(k.name == name for k in genome.skills):
+        raise InputError("<genome>", "skills", f"a skill named {name!r} is already learned")
+    owned = skill_node_ids(genome)
+    old_gates = gate_ids(genome)
+    fronted = muscle_sigma_ids(genome)
+    next_id = genome.next_id()
+    sigma = BrainNode(id=next_id, type="sigma")
+    next_id += 1
+
+    brain: list[BrainNode] = []
+    added: list[BrainNode] = []
+    # Every effector behind a muscle sigma node of its own, and locked.
+    for n in genome.brain:
+        if n.type == "muscle":
+            if not (n.inputs and n.inputs[0] in fronted):
+                front = BrainNode(id=next_id, type="sigma", inputs=n.inputs[:1])
+                next_id += 1
+                added.append(front)
+                n = replace(n, inputs=(front.id,))
+            n = replace(n, locked=True)
+        brain.append(n)
+    brain.extend(added)
+
+    # Gate every wire into a sigma node that this stage made.
+    gates: list[BrainNode] = []
+    out: list[BrainNode] = []
+    for n in brain:
+        if n.type == "sigma":
+            ins = []
+            for src in n.inputs:
+                if src in old_gates:
+                    ins.append(src)
+                    continue
+                gate = BrainNode(id=next_id, type="multiply", inputs=(src, sigma.id),
+                                 locked=True)
+                next_id += 1
+                gates.append(gate)
+                ins.append(gate.id)
+            n = replace(n, inputs=tuple(ins))
+        if n.id in owned:
+            n = replace(n, locked=True)
+        out.append(n)
+    out.extend(gates)
+    out.append(sigma)
+
+    skills = genome.skills + (Skill(name=name, sigma=sigma.id,
+                                    nodes=tuple(owned) + tuple(g.id for g in gates)),)
+    learned = {k.name for k in skills}
+    pandemonium = tuple(tuple(x for x in g if x in learned) for g in groups)
+    pandemonium = tuple(g for g in pandemonium if len(g) >= 2)
+    lock = (lambda items: tuple(replace(e, locked=True) for e in items))
+    return replace(
+        genome, brain=tuple(out), skills=skills, pandemonium=pandemonium,
+        muscles=lock(genome.muscles), photoreceptors=lock(genome.photoreceptors),
+        segments=lock(genome.segments) if lock_body else genome.segments,
+        joints=lock(genome.joints) if lock_body else genome.joints)
+
+
+def latency(before: Genome) -> dict[int, int]:
+    """Per muscle effector id: the brain steps `encapsulate` adds between its driver and
+    the effector: 2 where it creates the muscle sigma node, 1 where one was there."""
+    fronted = muscle_sigma_ids(before)
+    return {n.id: 1 if n.inputs and n.inputs[0] in fronted else 2
+            for n in before.brain if n.type == "muscle"}
+
+
+def sigma_of(genome: Genome, skill: str) -> int:
+    """Node id of a learned skill's sigma node (InputError naming the known skills)."""
+    for k in genome.skills:
+        if k.name == skill:
+            return k.sigma
+    known = ", ".join(repr(k.name) for k in genome.skills) or "none"
+    raise InputError("--drive", skill, f"the creature has no skill of that name "
+                     f"(learned: {known})")

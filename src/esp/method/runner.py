@@ -1,0 +1,270 @@
+"""The stage-by-stage ESP runner (paper sections 3 and 4, human selection of section 5).
+
+Each syllabus skill is one stage: a full evolution (esp.evolve.loop.evolve) whose
+generation 0 is the previous stage's chosen creature plus mutants of it made under the
+stage's Permissions (the first stage starts from random creatures). A stage with a
+target fitness that it misses is tried again, as a fresh evolution with its own seed, up
+to `attempts` times; if every attempt misses, the best attempt goes on. Its champion (or,
+with pick "ask", the candidate a person picks with `esp pick`) is encapsulated
+(esp.method.encapsulate) and seeds the next stage. After the first skill whose task is
+`forward`, the locomotion direction is measured (esp.method.control).
+
+Everything lives in the run database, so `esp resume` continues from any point, mid-stage
+included. Stage rows are named after the skill ("LEFT TURN", then "LEFT TURN (attempt 2)",
+...). Champions per stage row: "best" (the loop's), "picked" (chosen to go on), and
+"encapsulated" (after encapsulation, with its fitness measured with its sigma held at 1).
+Attempt a of skill i evolves with seed SeedSequence([run seed, i, a]).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from esp.errors import RunError
+from esp.evolve.loop import EvolutionResult, evolve
+from esp.evolve.population import Variation, eval_seed
+from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_to_dict
+from esp.genome.codec import genome_from_dict, genome_to_dict, save_genome
+from esp.genome.mutate import Permissions
+from esp.method.control import evaluate_driven, measure_locomotion_direction
+from esp.method.encapsulate import encapsulate
+from esp.method.syllabus import SkillSpec, Syllabus, syllabus_from_dict, syllabus_to_dict
+from esp.store.db import RunStore
+from esp.tasks.evaluate import EvalRequest, evaluate
+from esp.tasks.registry import load_plugins
+
+KIND = "esp"
+PICKS = ("best", "ask")
+
+
+@dataclass(frozen=True, kw_only=True)
+class RunPlan:
+    """Everything a syllabus run needs, saved as the run's settings so `esp resume` needs
+    nothing else. base: settings under the syllabus (a --settings file); overrides:
+    command-line settings over every stage; candidates: how many to offer with pick ask."""
+
+    syllabus: Syllabus
+    base: Mapping[str, Any] = field(default_factory=dict)
+    overrides: Mapping[str, Any] = field(default_factory=dict)
+    pick: str = "best"
+    candidates: int = 5
+    plugins: tuple[str, ...] = ()
+
+
+def plan_to_dict(plan: RunPlan) -> dict:
+    return {"syllabus": syllabus_to_dict(plan.syllabus), "source": plan.syllabus.source,
+            "base": dict(plan.base), "overrides": dict(plan.overrides), "pick": plan.pick,
+            "candidates": plan.candidates, "plugins": list(plan.plugins)}
+
+
+def plan_from_dict(data: Mapping[str, Any], source: str) -> RunPlan:
+    load_plugins(data.get("plugins", []), source)
+    syllabus = syllabus_from_dict(data["syllabus"], data.get("source", source))
+    return RunPlan(syllabus=syllabus, base=data["base"], overrides=data["overrides"],
+                   pick=data["pick"], candidates=int(data["candidates"]),
+                   plugins=tuple(data.get("plugins", [])))
+
+
+def stage_name(skill: str, attempt: int) -> str:
+    return skill if attempt == 1 else f"{skill} (attempt {attempt})"
+
+
+def stage_settings(plan: RunPlan, index: int, attempt: int) -> EvolutionSettings:
+    """The resolved settings of attempt `attempt` of skill `index`."""
+    skill = plan.syllabus.skills[index]
+    base = settings_from_dict(plan.base, "<run base settings>") if plan.base else None
+    s = plan.syllabus.settings_for(skill, base, plan.overrides)
+    state = np.random.SeedSequence([s.seed, index, attempt]).generate_state(2, np.uint32)
+    return replace(s, seed=int((int(state[0]) << 31) ^ int(state[1])) % (2**63))
+
+
+def permissions(skill: SkillSpec) -> Permissions:
+    return Permissions(body=skill.allow.body, muscles=skill.allow.muscles,
+                       photoreceptors=skill.allow.photoreceptors)
+
+
+def create_run(folder: str | Path, plan: RunPlan) -> RunStore:
+    """A new syllabus run; every stage's settings are resolved first, so a bad value
+    leaves nothing on disk."""
+    if plan.pick not in PICKS:
+        raise RunError(f"pick must be one of {', '.join(PICKS)}")
+    for i in range(len(plan.syllabus.skills)):
+        stage_settings(plan, i, 1)
+    return RunStore.create(folder, plan_to_dict(plan), kind=KIND)
+
+
+@dataclass(frozen=True)
+class PluginEvaluate:
+    """esp.tasks.evaluate.evaluate after importing plugin modules (picklable, so worker
+    processes of any executor register the plugin tasks too)."""
+
+    plugins: tuple[str, ...]
+
+    def __call__(self, genome_json: dict, request: EvalRequest):
+        load_plugins(self.plugins)
+        return evaluate(genome_json, request)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Outcome:
+    """status: "finished" (final creature in RUN/final.json) or "paused" (waiting for
+    `esp pick` on `waiting`)."""
+
+    status: str
+    final: Path | None = None
+    waiting: str | None = None
+    stages: tuple[dict, ...] = ()
+
+
+def slug(name: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", name.lower()).strip("-") or "skill"
+
+
+def candidates_dir(folder: Path, skill: str) -> Path:
+    return folder / "picks" / slug(skill)
+
+
+def _chosen_attempt(results: Sequence[tuple[int, EvolutionResult]]) -> int:
+    for a, r in results:
+        if r.reached_target:
+            return a
+    return max(results, key=lambda ar: (ar[1].champion.fitness, -ar[0]))[0]
+
+
+def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
+                 on_generation: Callable | None = None,
+                 on_stage: Callable[[str, int], Any] | None = None) -> Outcome:
+    """Run or continue every stage in order (module docstring)."""
+    evaluate_fn = PluginEvaluate(plan.plugins) if plan.plugins else evaluate
+    syllabus = plan.syllabus
+    seed_doc: dict | None = None
+    summary = []
+    for i, skill in enumerate(syllabus.skills):
+        done = _encapsulated(store, skill)
+        if done is not None:
+            seed_doc = done.genome
+            summary.append({"skill": skill.name, "fitness": done.fitness})
+            continue
+        results = []
+        for a in range(1, skill.attempts + 1):
+            settings = stage_settings(plan, i, a)
+            if on_stage is not None:
+                on_stage(stage_name(skill.name, a), settings.generations)
+            result = evolve(settings, executor=executor, evaluate_fn=evaluate_fn,
+                            store=store, stage=stage_name(skill.name, a),
+                            variation=Variation(permissions=permissions(skill)),
+                            seeds=[seed_doc] if seed_doc is not None else None,
+                            on_generation=on_generation)
+            results.append((a, result))
+            if result.reached_target or settings.target_fitness is None:
+                break
+        attempt = _chosen_attempt(results)
+        settings = stage_settings(plan, i, attempt)
+        stage_id = store.stage(stage_name(skill.name, attempt), settings_to_dict(settings))
+        picked = store.champion(stage_id, "picked")
+        if picked is None:
+            if plan.pick == "ask":
+                write_candidates(store, stage_id, skill, settings, plan.candidates)
+                return Outcome(status="paused", waiting=skill.name, stages=tuple(summary))
+            gen, best = store.champion(stage_id, "best")
+            store.set_champion(stage_id, "picked", gen, best.index, best.genome, best.fitness)
+            picked = store.champion(stage_id, "picked")
+        generation, row = picked
+        enc = encapsulate(genome_from_dict(row.genome, "<run>"), skill.name,
+                          syllabus.pandemonium)
+        request = EvalRequest(task=settings.task, params=settings.params_at(generation),
+                              seed=eval_seed(settings.seed))
+        if skill.task == "forward" and enc.locomotion_direction is None:
+            direction = measure_locomotion_direction(enc, skill.name, request.params,
+                                                     request.seed)
+            if direction is not None:
+                enc = replace(enc, locomotion_direction=direction)
+        after = evaluate_driven(enc, request, {skill.name: 1.0})
+        doc = json.loads(json.dumps(genome_to_dict(enc), sort_keys=True))
+        store.set_champion(stage_id, "encapsulated", generation, row.index, doc,
+                           after.fitness)
+        seed_doc = doc
+        summary.append({"skill": skill.name, "fitness": after.fitness})
+    final = store.folder / "final.json"
+    save_genome(genome_from_dict(seed_doc, str(final)), final)
+    return Outcome(status="finished", final=final, stages=tuple(summary))
+
+
+def _encapsulated(store: RunStore, skill: SkillSpec):
+    rows = {s["name"]: s["id"] for s in store.stages()}
+    for a in range(1, skill.attempts + 1):
+        sid = rows.get(stage_name(skill.name, a))
+        if sid is not None:
+            found = store.champion(sid, "encapsulated")
+            if found is not None:
+                return found[1]
+    return None
+
+
+def write_candidates(store: RunStore, stage_id: int, skill: SkillSpec,
+                     settings: EvolutionSettings, k: int) -> Path:
+    """The top `k` distinct individuals of the stage's last generation: genome and trace
+    files plus RUN/picks/<skill>/candidates.json listing them."""
+    from esp.method.control import trace_document
+
+    out = candidates_dir(store.folder, skill.name)
+    listing = out / "candidates.json"
+    if listing.exists():
+        return listing
+    out.mkdir(parents=True, exist_ok=True)
+    last = store.last_generation(stage_id)
+    rows = sorted(store.individuals(stage_id, last), key=lambda r: (-r.fitness, r.index))
+    chosen, seen = [], set()
+    for r in rows:
+        key = json.dumps(r.genome, sort_keys=True)
+        if key not in seen:
+            seen.add(key)
+            chosen.append(r)
+        if len(chosen) == k:
+            break
+    request = EvalRequest(task=settings.task, params=settings.params_at(last),
+                          seed=eval_seed(settings.seed))
+    entries = []
+    for n, r in enumerate(chosen):
+        genome = genome_from_dict(r.genome, "<run>")
+        save_genome(genome, out / f"candidate-{n}.json")
+        trace = trace_document(genome, request, meta={"skill": skill.name, "candidate": n})
+        (out / f"trace-{n}.json").write_text(json.dumps(trace, allow_nan=False))
+        entries.append({"candidate": n, "index": r.index, "fitness": r.fitness,
+                        "genome": f"candidate-{n}.json", "trace": f"trace-{n}.json"})
+    tmp = listing.with_name("candidates.json.tmp")
+    tmp.write_text(json.dumps({"skill": skill.name, "stage_id": stage_id, "generation": last,
+                               "candidates": entries}, indent=2))
+    tmp.replace(listing)
+    return listing
+
+
+def pick(store: RunStore, plan: RunPlan, skill_name: str, candidate: int) -> dict:
+    """Record the person's choice of candidate for a paused stage."""
+    try:
+        skill = plan.syllabus.skill(skill_name)
+    except KeyError:
+        names = ", ".join(repr(s.name) for s in plan.syllabus.skills)
+        raise RunError(f"{store.folder}: no skill {skill_name!r} (skills: {names})") from None
+    listing = candidates_dir(store.folder, skill.name) / "candidates.json"
+    if not listing.exists():
+        raise RunError(f"{store.folder}: stage {skill.name!r} is not waiting for a pick")
+    data = json.loads(listing.read_text())
+    sid = data["stage_id"]
+    if store.champion(sid, "picked") is not None:
+        raise RunError(f"{store.folder}: a candidate was already picked for {skill.name!r}")
+    entries = {e["candidate"]: e for e in data["candidates"]}
+    if candidate not in entries:
+        raise RunError(f"{store.folder}: no candidate {candidate} for {skill.name!r} "
+                       f"(candidates: {', '.join(map(str, entries))})")
+    e = entries[candidate]
+    row = next(r for r in store.individuals(sid, data["generation"]) if r.index == e["index"])
+    store.set_champion(sid, "picked", data["generation"], row.index, row.genome, row.fitness)
+    return e
