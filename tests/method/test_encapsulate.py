@@ -1,0 +1,166 @@
+"""Encapsulation (paper section 3.2, figure 6) on evolved and random brains: sigma at 1
+reproduces the skill bit for bit (allowing for the inserted nodes' latency), sigma at 0
+silences it, and no genome operator ever alters a locked part."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import method_creatures as mc
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from esp.brain.compile import compile_brain
+from esp.brain.reference import ReferenceBrain
+from esp.genome.codec import validate
+from esp.genome.crossover import crossover, graft
+from esp.genome.mutate import MutationRates, Permissions, locked_parts, mutate
+from esp.genome.random import random_genome
+from esp.genome.sync import phenotype_refs
+from esp.genome.types import BrainNode
+from esp.method.encapsulate import encapsulate, gate_ids, latency
+from esp.tasks.evaluate import EvalRequest, prepare, run_scenario
+
+GENOMES = [("evolved", mc.evolved), ("random-3", lambda: mc.with_muscles(3)),
+           ("random-11", lambda: mc.with_muscles(11)), ("random-42", lambda: mc.with_muscles(42))]
+
+
+def controls_open_loop(genome, steps, seed, drive=None):
+    """Muscle controls per step for a fixed random sensor stream (no physics)."""
+    muscles, receptors = phenotype_refs(genome)
+    spec = compile_brain(genome, muscles, receptors)
+    brain = ReferenceBrain(spec, 0.005)
+    rng = np.random.default_rng(seed)
+    overrides = {spec.row(k): v for k, v in (drive or {}).items()}
+    out = []
+    for t in range(steps):
+        brain.step(t, rng.random(len(muscles)), rng.random(len(receptors)), overrides)
+        out.append(brain.controls())
+    return np.array(out)
+
+
+@pytest.mark.parametrize("name,make", GENOMES)
+def test_sigma_at_one_gives_the_same_muscle_signals_after_the_inserted_latency(name, make):
+    before = make()
+    after = encapsulate(before, "SKILL")
+    sigma = after.skills[0].sigma
+    lag = set(latency(before).values())
+    assert lag == {2}
+    a = controls_open_loop(before, 300, 7)
+    b = controls_open_loop(after, 300, 7, {sigma: 1.0})
+    assert np.array_equal(b[2:], a[:-2])
+    assert a[10:].any(), "the skill should drive its muscles at all"
+
+
+def latency_twin(before):
+    """The original brain with two exact identity nodes (scale, gain 1) in front of
+    every muscle: the same latency encapsulation adds, and nothing else."""
+    brain, nid = [], before.next_id()
+    for n in before.brain:
+        if n.type == "muscle":
+            one = BrainNode(id=nid, type="scale", params={"gain": 1.0}, inputs=n.inputs[:1])
+            two = BrainNode(id=nid + 1, type="scale", params={"gain": 1.0}, inputs=(nid,))
+            nid += 2
+            brain += [one, two]
+            n = replace(n, inputs=(two.id,))
+        brain.append(n)
+    return replace(before, brain=tuple(brain))
+
+
+@pytest.mark.parametrize("name,make", GENOMES[:2])
+def test_sigma_at_one_gives_bit_identical_closed_loop_traces(name, make):
+    before = make()
+    after = encapsulate(before, "SKILL")
+    request = EvalRequest(task="forward", params={"duration": 1.0, "settle": 0.2})
+    runs = []
+    for genome, drive in ((latency_twin(before), {}), (after, {after.skills[0].sigma: 1.0})):
+        _, _, scenarios, built, brain = prepare(genome, request)
+        runs.append(run_scenario(built, brain, scenarios[0], drive=drive, record_every=1))
+    assert runs[0].failure is None and runs[1].failure is None
+    assert np.array_equal(runs[0].controls, runs[1].controls)
+    assert np.array_equal(runs[0].xpos, runs[1].xpos)
+    assert np.array_equal(runs[0].xquat, runs[1].xquat)
+
+
+@pytest.mark.parametrize("name,make", GENOMES)
+def test_sigma_at_zero_silences_the_skill(name, make):
+    after = encapsulate(make(), "SKILL")
+    assert not controls_open_loop(after, 200, 3, {after.skills[0].sigma: 0.0}).any()
+    # With no input the skill sigma is 0 too: an encapsulated skill waits to be called.
+    assert not controls_open_loop(after, 200, 3).any()
+
+
+def test_structure_matches_figure_6():
+    before = mc.evolved()
+    after = encapsulate(before, "FORWARD LOCOMOTION", [["FORWARD LOCOMOTION", "X"]])
+    validate(after)
+    skill = after.skills[0]
+    by_id = {n.id: n for n in after.brain}
+    sigma = by_id[skill.sigma]
+    assert sigma.type == "sigma" and not sigma.locked and sigma.inputs == ()
+    owned = [n.id for n in before.brain if n.type not in ("muscle", "muscle_length",
+                                                          "photoreceptor", "sigma")]
+    assert all(by_id[i].locked for i in owned)
+    gates = gate_ids(after)
+    assert gates and all(by_id[g].locked and by_id[g].inputs[1] == skill.sigma for g in gates)
+    for n in after.brain:
+        if n.type == "muscle":
+            front = by_id[n.inputs[0]]
+            assert n.locked and front.type == "sigma" and not front.locked
+            assert all(x in gates for x in front.inputs)
+    assert all(s.locked for s in after.segments) and all(j.locked for j in after.joints)
+    assert all(m.locked for m in after.muscles)
+    assert after.pandemonium == ()  # "X" is not learned yet
+
+
+def test_a_second_skill_reuses_the_muscle_sigma_nodes_and_joins_its_group():
+    first = encapsulate(mc.with_muscles(3), "A")
+    rng = np.random.default_rng(0)
+    grown = mutate(first, rng, MutationRates(add_node=1.0, add_wire=1.0, rewire=1.0),
+                   Permissions(body=False, muscles=False, photoreceptors=False))
+    second = encapsulate(grown, "B", [["A", "B"]])
+    validate(second)
+    assert set(latency(grown).values()) == {1}
+    assert second.pandemonium == (("A", "B"),)
+    muscle_sigmas = [n for n in second.brain if n.type == "sigma"
+                     and n.id not in (second.skills[0].sigma, second.skills[1].sigma)]
+    assert len(muscle_sigmas) == len([n for n in first.brain if n.type == "sigma"]) - 1
+
+
+HEAVY = MutationRates(parameter=0.3, flip=0.2, add_node=0.8, remove_node=0.6, add_wire=0.8,
+                      remove_wire=0.8, rewire=0.8, add_muscle=0.5, remove_muscle=0.5,
+                      add_photoreceptor=0.5, remove_photoreceptor=0.5, add_segment=0.5,
+                      remove_segment=0.5, add_edge=0.5, remove_edge=0.5, recursive_limit=0.5)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**32 - 1), st.booleans())
+def test_no_operator_ever_alters_a_locked_part_of_an_encapsulated_genome(seed, open_perms):
+    rng = np.random.default_rng(seed)
+    g = encapsulate(random_genome(rng), "A")
+    perms = Permissions(body=open_perms, muscles=True, photoreceptors=open_perms)
+    for _ in range(2):  # a later stage that learns on top, then is encapsulated too
+        for _ in range(3):
+            g = mutate(g, rng, HEAVY, perms)
+        g = encapsulate(g, f"S{len(g.skills)}", [])
+    locks = locked_parts(g)
+    child = g
+    for _ in range(6):
+        u = rng.random()
+        other = random_genome(rng)
+        if u < 0.6:
+            child = mutate(child, rng, HEAVY, perms)
+        elif u < 0.8:
+            child = crossover(child, other, rng)
+        else:
+            child = graft(child, other, rng)
+        now = locked_parts(child)
+        for key, value in locks.items():
+            if key[0] == "sigma":
+                have = iter(now.get(key, ()))
+                assert all(x in have for x in value), f"sigma wires of {key} lost"
+            else:
+                assert now.get(key) == value, f"locked {key} changed"
+    assert all(k.sigma in {n.id for n in child.brain} for k in g.skills)
