@@ -1,0 +1,92 @@
+"""Syllabus files (paper section 3.1): the built-in ones load, and every mistake is
+explained with the file, the skill and the key before anything runs."""
+
+from __future__ import annotations
+
+import pytest
+
+from esp.errors import InputError
+from esp.method.graph import levels, syllabus_svg, syllabus_text
+from esp.method.syllabus import builtin_names, load_syllabus
+
+GOOD = '''
+name = "demo"
+pandemonium = [["L", "R"]]
+[[skill]]
+name = "F"
+task = "forward"
+[[skill]]
+name = "L"
+task = "left_turn"
+uses = ["F"]
+[[skill]]
+name = "R"
+task = "right_turn"
+uses = ["F"]
+'''
+
+
+def write(tmp_path, text):
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    return path
+
+
+def test_turns_is_forward_then_left_and_right_turn_in_pandemonium():
+    s = load_syllabus("turns")
+    assert "turns" in builtin_names()
+    assert [k.name for k in s.skills] == ["FORWARD LOCOMOTION", "LEFT TURN", "RIGHT TURN"]
+    assert [k.task for k in s.skills] == ["forward", "left_turn", "right_turn"]
+    assert s.pandemonium == (("LEFT TURN", "RIGHT TURN"),)
+    assert s.skills[0].allow.body and not s.skills[1].allow.body
+    assert s.skills[1].allow.muscles
+    assert s.settings_for(s.skills[1]).task == "left_turn"
+
+
+def test_text_and_svg_show_order_dependencies_and_pandemonium(tmp_path):
+    s = load_syllabus(write(tmp_path, GOOD))
+    assert levels(s) == {"F": 0, "L": 1, "R": 1}
+    text = syllabus_text(s)
+    assert "1. F" in text and "L uses F" in text and "L <-> R" in text
+    svg = syllabus_svg(s)
+    assert svg.count('class="skill"') == 3 and svg.count('class="use"') == 2
+    assert svg.count('class="pandemonium"') == 1 and "stroke-dasharray" in svg
+
+
+@pytest.mark.parametrize("edit,field,words", [
+    (('task = "left_turn"', 'task = "moonwalk"'), "skill 'L'.task", "unknown task"),
+    (('uses = ["F"]\n[[skill]]\nname = "R"', 'uses = ["R"]\n[[skill]]\nname = "R"'),
+     "skill 'L'.uses", "not learned before"),
+    (('name = "F"\ntask = "forward"', 'name = "F"\ntask = "forward"\nuses = ["L"]'),
+     "skill 'L'.uses", "dependency cycle: F uses L uses F"),
+    (('uses = ["F"]\n[[skill]]\nname = "R"', 'uses = ["G"]\n[[skill]]\nname = "R"'),
+     "skill 'L'.uses", "no skill is named 'G'"),
+    (('[["L", "R"]]', '[["L", "Q"]]'), "pandemonium[0][1]", "no skill is named 'Q'"),
+    (('task = "right_turn"', 'task = "right_turn"\nevolution = { population = -4 }'),
+     "skill 'R'.evolution.population", "at least 2"),
+    (('task = "right_turn"', 'task = "right_turn"\nparams = { duration = "long" }'),
+     "skill 'R'.params.duration", "number"),
+    (('task = "right_turn"', 'task = "right_turn"\nparams = { speed = 3 }'),
+     "skill 'R'.params.speed", "unknown parameter"),
+    (('task = "right_turn"', 'task = "right_turn"\ncolour = "red"'),
+     "skill 'R'.colour", "unknown key"),
+    (('task = "right_turn"', 'task = "right_turn"\nattempts = 0'),
+     "skill 'R'.attempts", ">= 1"),
+    (('task = "right_turn"', 'task = "right_turn"\nallow = { body = true }'),
+     "skill 'R'.allow.body", "only the first skill"),
+    (('name = "demo"', 'name = "demo"\nsteps = 3'), "steps", "unknown key"),
+])
+def test_every_mistake_names_file_skill_and_key(tmp_path, edit, field, words):
+    old, new = edit
+    assert old in GOOD
+    path = write(tmp_path, GOOD.replace(old, new, 1))
+    with pytest.raises(InputError) as err:
+        load_syllabus(path)
+    assert err.value.source == str(path)
+    assert err.value.field == field
+    assert words in err.value.reason
+
+
+def test_a_missing_file_lists_the_built_in_syllabi(tmp_path):
+    with pytest.raises(InputError, match="built-in syllabi: .*turns"):
+        load_syllabus(tmp_path / "nope.toml")
