@@ -17,8 +17,11 @@ import ctypes
 import math
 import multiprocessing
 import os
+import select
 import signal
 import sys
+import threading
+import time
 from collections.abc import Callable, Iterable
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -74,17 +77,39 @@ class SerialExecutor:
 _PR_SET_PDEATHSIG = 1
 
 
-def _init_worker() -> None:
+def _init_worker(driver: int) -> None:
     # Ctrl-C goes to the whole process group; only the driver should react to it.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    # A driver killed outright (SIGKILL, OOM) must not leave workers burning the cores:
-    # on Linux ask the kernel to end this worker when its parent goes.
+    # A driver killed outright (SIGKILL, OOM) must not leave workers burning the cores.
+    # A forkserver worker's parent is the fork server, which lives as long as any worker
+    # does (each holds its pipe), so watch the driver itself, not the parent.
+    threading.Thread(target=_exit_with, args=(driver,), daemon=True).start()
     if sys.platform.startswith("linux"):
         try:
             libc = ctypes.CDLL(None, use_errno=True)
             libc.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
         except (OSError, AttributeError):
             pass
+
+
+def _exit_with(driver: int) -> None:
+    """Ends this worker as soon as process `driver` has ended."""
+    try:
+        fd = os.pidfd_open(driver)
+    except (AttributeError, OSError):
+        fd = None
+    if fd is not None:
+        select.select([fd], [], [])
+    else:
+        while True:
+            time.sleep(1.0)
+            try:
+                os.kill(driver, 0)
+            except ProcessLookupError:
+                break
+            except PermissionError:
+                continue
+    os._exit(1)
 
 
 def default_workers() -> int:
@@ -112,7 +137,7 @@ class ProcessExecutor:
 
     def _new_pool(self) -> ProcessPoolExecutor:
         return ProcessPoolExecutor(max_workers=self.workers, mp_context=self._context,
-                                   initializer=_init_worker)
+                                   initializer=_init_worker, initargs=(os.getpid(),))
 
     def _restart(self) -> None:
         self.close()

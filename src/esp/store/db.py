@@ -96,7 +96,7 @@ class RunStore:
         kind: what made the run ("evolve"; the ESP runner uses its own), for `esp resume`."""
         folder = Path(folder)
         # A creation killed before run.db appeared leaves only these: start afresh.
-        leftovers = {LOCK_NAME, NEW_DB_NAME}
+        leftovers = {LOCK_NAME, *(NEW_DB_NAME + end for end in ("", "-journal", "-wal", "-shm"))}
         if folder.exists() and (not folder.is_dir()
                                 or any(p.name not in leftovers for p in folder.iterdir())):
             raise RunError(f"{folder}: folder exists and is not empty; choose another --out")
@@ -105,7 +105,8 @@ class RunStore:
         # Build the database under another name and rename it into place: run.db exists
         # only once it is complete, whenever the process is killed.
         new = folder / NEW_DB_NAME
-        new.unlink(missing_ok=True)
+        for name in leftovers - {LOCK_NAME}:
+            (folder / name).unlink(missing_ok=True)
         conn = sqlite3.connect(new)
         with conn:
             for statement in TABLES.split(";"):
