@@ -1,0 +1,99 @@
+"""The stage-by-stage runner (paper sections 3 and 4): stages in order on real SQLite and
+MuJoCo, champions before and after encapsulation, retries, resume mid-stage, human pick."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from esp.evolve.executors import SerialExecutor
+from esp.genome.codec import load_genome
+from esp.method.runner import RunPlan, create_run, pick, run_syllabus, stage_name
+from esp.method.syllabus import load_syllabus
+from esp.store.db import RunStore
+
+TINY = {"population": 4, "generations": 2, "workers": 1,
+        "task_params": {"duration": 0.5, "settle": 0.2}}
+
+
+def plan(**kw):
+    return RunPlan(syllabus=load_syllabus("turns"), overrides={**TINY, **kw.pop("o", {})}, **kw)
+
+
+def run(folder, p, stop_after_generations=None):
+    seen = []
+
+    def on_generation(row):
+        seen.append(row)
+        if stop_after_generations is not None and len(seen) >= stop_after_generations:
+            raise KeyboardInterrupt
+
+    store = create_run(folder, p) if not (folder / "run.db").exists() else \
+        RunStore.open(folder, write=True)
+    try:
+        return run_syllabus(store, p, executor=SerialExecutor(), on_generation=on_generation)
+    except KeyboardInterrupt:
+        return None
+    finally:
+        store.close()
+
+
+def test_a_run_learns_every_skill_in_order_and_records_each_stage(tmp_path):
+    out = run(tmp_path / "run", plan(o={"target_fitness": None}))
+    assert out.status == "finished"
+    final = load_genome(out.final)
+    assert [k.name for k in final.skills] == ["FORWARD LOCOMOTION", "LEFT TURN", "RIGHT TURN"]
+    assert final.pandemonium == (("LEFT TURN", "RIGHT TURN"),)
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        assert store.kind() == "esp"
+        stages = store.stages()
+        assert [s["name"] for s in stages] == ["FORWARD LOCOMOTION", "LEFT TURN", "RIGHT TURN"]
+        assert [s["settings"]["task"] for s in stages] == ["forward", "left_turn", "right_turn"]
+        for s in stages:
+            assert s["finished"] and len(store.generations(s["id"])) == 2
+            picked = store.champion(s["id"], "picked")[1]
+            enc = store.champion(s["id"], "encapsulated")[1]
+            assert not picked.genome["skills"] or len(picked.genome["skills"]) < \
+                len(enc.genome["skills"])
+        assert len({s["settings"]["seed"] for s in stages}) == 3
+
+
+def test_a_missed_target_is_retried_and_the_best_attempt_goes_on(tmp_path):
+    out = run(tmp_path / "run", plan(o={"target_fitness": 5.0}))
+    assert out.status == "finished"
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        names = [s["name"] for s in store.stages()]
+    assert names == [stage_name(k, a) for k in ("FORWARD LOCOMOTION", "LEFT TURN",
+                                                 "RIGHT TURN") for a in (1, 2)]
+
+
+def test_resume_mid_stage_gives_exactly_the_uninterrupted_result(tmp_path):
+    p = plan(o={"target_fitness": None})
+    whole = run(tmp_path / "whole", p)
+    assert run(tmp_path / "cut", p, stop_after_generations=3) is None
+    with RunStore.open(tmp_path / "cut", write=False) as store:
+        assert [s["finished"] for s in store.stages()] == [True, False]
+    resumed = run(tmp_path / "cut", p)
+    assert resumed.status == "finished"
+    assert whole.final.read_text() == resumed.final.read_text()
+
+
+def test_pick_ask_pauses_offers_candidates_and_goes_on_with_the_choice(tmp_path):
+    folder = tmp_path / "run"
+    p = plan(o={"target_fitness": None}, pick="ask", candidates=2)
+    first = run(folder, p)
+    assert first.status == "paused" and first.waiting == "FORWARD LOCOMOTION"
+    listing = json.loads((folder / "picks" / "forward-locomotion" / "candidates.json")
+                         .read_text())
+    assert [c["candidate"] for c in listing["candidates"]] == [0, 1]
+    trace = json.loads((folder / "picks" / "forward-locomotion" / "trace-1.json").read_text())
+    assert trace["schema"] == 1 and trace["frames"]
+    with RunStore.open(folder, write=True) as store:
+        with pytest.raises(Exception, match="no candidate 7"):
+            pick(store, p, "FORWARD LOCOMOTION", 7)
+        chosen = pick(store, p, "FORWARD LOCOMOTION", 1)
+        sid = store.stages()[0]["id"]
+        assert store.champion(sid, "picked")[1].index == chosen["index"]
+    second = run(folder, p)
+    assert second.status == "paused" and second.waiting == "LEFT TURN"
