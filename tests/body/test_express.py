@@ -9,7 +9,7 @@ import pytest
 from body_genomes import box, capsule, edge, mirrored_pair, sphere, two_segments
 
 from esp.body import shapes
-from esp.body.express import JOINT_GAP, express
+from esp.body.express import JOINT_CLEARANCE, JOINT_GAP, express, joint_gap
 from esp.errors import ExpressionError
 from esp.genome.limits import MorphologyLimits
 from esp.genome.types import Genome, Photoreceptor
@@ -26,8 +26,8 @@ def test_reflexive_edge_repeats_up_to_the_recursive_limit():
     plan = express(g)
     assert len(plan.segments) == 4
     xs = [s.position[0] for s in plan.segments]
-    # Each sphere sits one diameter plus the gap further along +x.
-    assert np.allclose(np.diff(xs), 0.1 + JOINT_GAP)
+    # Each sphere sits one diameter plus the gap (which grows with its radius) further on.
+    assert np.allclose(np.diff(xs), 0.1 + JOINT_GAP + JOINT_CLEARANCE * 0.05)
     assert [s.parent for s in plan.segments] == [None, 0, 1, 2]
 
 
@@ -56,9 +56,12 @@ def test_child_surface_touches_the_attachment_point_plus_gap():
     attach = shapes.surface_point("box", root.size, (1, 0.4, 0.2))
     # The joint anchor is the attachment point on the parent's surface.
     assert np.allclose(_world(child, child.joint_anchor), attach)
-    # The child's nearest point along the face normal (+x) is JOINT_GAP beyond it.
-    e = shapes.extent_along("capsule", child.size, child.rotation_matrix.T @ [1, 0, 0])
-    assert np.isclose(child.position[0] - e, attach[0] + JOINT_GAP)
+    # The child's nearest point along the face normal (+x) is the joint gap beyond it.
+    normal = child.rotation_matrix.T @ [1, 0, 0]
+    e = shapes.extent_along("capsule", child.size, normal)
+    gap = joint_gap("capsule", child.size, normal)
+    assert gap > JOINT_GAP
+    assert np.isclose(child.position[0] - e, attach[0] + gap)
 
 
 def test_reflection_mirrors_positions_muscles_and_receptors_across_parent_y0():

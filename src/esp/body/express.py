@@ -4,7 +4,7 @@ Geometry follows Sims 1994. A child attaches where its joint's `anchor` ray leav
 parent's surface. The attachment frame has +x along the outward surface normal there
 (the minimal rotation taking the parent's +x to it); the child's rotation is that frame
 times the joint's intrinsic XYZ Euler `orientation`; the child's centre sits outward
-along the normal so that its surface touches the attachment point, plus `JOINT_GAP`.
+along the normal so that its surface clears the attachment point by `joint_gap(...)`.
 Sizes compound each edge's `scale` down the tree, clamped to the size limits.
 
 Reflection mirrors a child branch across the parent's local y = 0 plane. Mirroring
@@ -36,6 +36,21 @@ from esp.genome.types import Genome, Ref
 # Metres between a child's surface and its attachment point: adjacent segments start
 # apart, so no contact force acts in the expressed pose.
 JOINT_GAP = 0.002
+# Adjacent segments collide, so a child flush against its parent could not turn at all:
+# the gap also grows with the child's half-width across the joint (times this factor),
+# which lets a box child swing about 30 degrees, a sphere about 50, before its own shape
+# stops it on the parent.
+JOINT_CLEARANCE = 0.6
+
+
+def joint_gap(shape: str, size, normal_in_child: np.ndarray) -> float:
+    """Gap between parent surface and child surface at a joint (see JOINT_CLEARANCE)."""
+    n = shapes.unit(normal_in_child)
+    u = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    width = max(shapes.extent_along(shape, size, u), shapes.extent_along(shape, size, v))
+    return JOINT_GAP + JOINT_CLEARANCE * width
 _MIRROR = np.array([1.0, -1.0, 1.0])  # reflection across local y = 0
 Vec3 = tuple[float, float, float]
 
@@ -210,13 +225,14 @@ def express(
             if edge.reflect:
                 q, n, rel = q * _MIRROR, n * _MIRROR, _MIRROR[:, None] * rel
             e = shapes.extent_along(gene.shape, size, rel.T @ n)
-            local_centre = q + n * (e + JOINT_GAP)
+            reach = e + joint_gap(gene.shape, size, rel.T @ n)
+            local_centre = q + n * reach
             a = a_p @ rel
             centre = c_p + a_p @ local_centre
             flip = np.array([1.0, float(np.sign(np.linalg.det(a))), 1.0])
             r = a * flip  # A D: a proper rotation (D is its own inverse)
             world_n = a_p @ n
-            anchor = _t(-(e + JOINT_GAP) * (r.T @ world_n))
+            anchor = _t(-reach * (r.T @ world_n))
             joint_type = edge.type
             if edge.type in ("prismatic", "cylindrical"):
                 axis = _t(r.T @ world_n)
