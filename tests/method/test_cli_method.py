@@ -1,0 +1,86 @@
+"""The method's commands end to end through `esp.cli.main`: a tiny `--syllabus turns` run,
+resume, skill-level traces with scene files, syllabus show, the tutorial's plugin, and
+bad input that exits non-zero leaving nothing on disk."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+from esp.cli import main
+
+TINY = ["--population", "4", "--generations", "2", "--workers", "1",
+        "--param", "duration=0.5", "--param", "settle=0.2"]
+EXAMPLES = Path(__file__).resolve().parents[2] / "docs" / "examples"
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory):
+    out = tmp_path_factory.mktemp("runs") / "turns"
+    assert main(["evolve", "--syllabus", "turns", "--out", str(out), *TINY]) == 0
+    return out
+
+
+def test_syllabus_run_writes_the_final_creature_and_resume_says_it_is_done(finished, capsys):
+    final = json.loads((finished / "final.json").read_text())
+    assert [k["name"] for k in final["skills"]] == ["FORWARD LOCOMOTION", "LEFT TURN",
+                                                    "RIGHT TURN"]
+    assert main(["resume", str(finished)]) == 0
+    assert "syllabus finished" in capsys.readouterr().out
+
+
+def test_trace_drives_one_skill_in_a_scene_file(finished, tmp_path):
+    scene = tmp_path / "scene.toml"
+    scene.write_text('duration = 0.5\nsettle = 0.1\n[start]\nyaw = 90.0\n'
+                     '[[lights]]\nposition = [1.0, 0.0, 0.3]\n')
+    out = tmp_path / "t.json"
+    assert main(["trace", str(finished / "final.json"), "--drive", "LEFT TURN=1",
+                 "--scene", str(scene), "--out", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["meta"]["drive"] == {"LEFT TURN": 1.0}
+    assert len(doc["static"]["lights"]) == 1
+    assert doc["frames"][-1]["t"] == pytest.approx(0.55, abs=0.06)
+    assert {f["winners"][0] for f in doc["frames"]} <= {"LEFT TURN", None}
+
+
+@pytest.mark.parametrize("argv,words", [
+    (["--drive", "FLYING=1"], "no skill of that name"),
+    (["--scene", "SCENE"], "start.yaw"),
+])
+def test_bad_trace_input_exits_2_and_writes_nothing(finished, tmp_path, capsys, argv, words):
+    scene = tmp_path / "bad.json"
+    scene.write_text(json.dumps({"schema": 1, "start": {"yaw": "north"}}))
+    argv = [str(scene) if a == "SCENE" else a for a in argv]
+    out = tmp_path / "t.json"
+    assert main(["trace", str(finished / "final.json"), *argv, "--out", str(out)]) == 2
+    assert words in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_a_bad_syllabus_exits_2_and_creates_no_run_folder(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[[skill]]\nname = "A"\ntask = "forward"\nuses = ["B"]\n')
+    out = tmp_path / "run"
+    assert main(["evolve", "--syllabus", str(bad), "--out", str(out), *TINY]) == 2
+    assert "skill 'A'.uses" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_syllabus_show_prints_the_graph_and_writes_svg(tmp_path, capsys):
+    svg = tmp_path / "g.svg"
+    assert main(["syllabus", "show", "turns", "--svg", str(svg)]) == 0
+    assert "LEFT TURN <-> RIGHT TURN" in capsys.readouterr().out
+    assert svg.read_text().startswith("<svg")
+
+
+def test_the_tutorial_plugin_adds_a_skill_end_to_end(tmp_path, monkeypatch):
+    monkeypatch.syspath_prepend(str(EXAMPLES))
+    out = tmp_path / "run"
+    assert main(["evolve", "--syllabus", str(EXAMPLES / "stand_tall.toml"),
+                 "--plugin", "stand_tall", "--out", str(out), *TINY]) == 0
+    final = json.loads((out / "final.json").read_text())
+    assert [k["name"] for k in final["skills"]] == ["FORWARD LOCOMOTION", "STAND TALL"]
+    assert "stand_tall" in sys.modules
