@@ -121,7 +121,10 @@ def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
     learned = {k.name for k in skills}
     pandemonium = tuple(tuple(x for x in g if x in learned) for g in groups)
     pandemonium = tuple(g for g in pandemonium if len(g) >= 2)
-    lock = (lambda items: tuple(replace(e, locked=True) for e in items))
+
+    def lock(items):
+        return tuple(replace(e, locked=True) for e in items)
+
     return replace(
         genome, brain=tuple(out), skills=skills, pandemonium=pandemonium,
         muscles=lock(genome.muscles), photoreceptors=lock(genome.photoreceptors),

@@ -18,8 +18,9 @@ Fitness, for sign d = +1 (LEFT TURN, counter-clockwise seen from above) or -1 (R
     keep      = 1 / (1 + (drift / drift_tolerance)^2)
     fitness   = keep * rate / max_rate                          in [0, 1]
 What cannot be cheated: rotation either twin makes (toppling, rolling away, creeping on
-a held posture) is subtracted, so a creature is never paid for spinning as it falls; turning in a wide
-circle while walking pays little because of `keep`; a wrong-way turn scores 0.
+a held posture) is subtracted, so a creature is never paid for spinning as it falls;
+turning in a wide circle while walking pays little because of `keep`; a wrong-way turn
+scores 0.
 """
 
 from __future__ import annotations
