@@ -17,7 +17,7 @@ function chart(gens) {
     ${line("mean", "#7a8699")}${line("best", "#d19a00")}
     <text x="${p}" y="14">best</text><text x="${p + 40}" y="14" fill="#7a8699">mean</text>
     <text x="2" y="${Y(hi) + 4}">${hi.toPrecision(3)}</text><text x="2" y="${h - p}">${lo.toPrecision(3)}</text>
-    <text x="${w - p - 50}" y="${h - 8}">generation ${gens[gens.length - 1].generation}</text>`;
+    <text x="${w - p - 90}" y="${h - 8}">generation ${gens[gens.length - 1].generation}</text>`;
   return svg;
 }
 

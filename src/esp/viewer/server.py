@@ -22,7 +22,6 @@ from __future__ import annotations
 import asyncio
 import json
 import socket
-import sys
 import time
 from collections import OrderedDict
 from pathlib import Path
@@ -256,15 +255,23 @@ def check_port(host: str, port: int) -> None:
 
 
 def serve(paths: list[Path], host: str = "127.0.0.1", port: int = 8000) -> int:
-    """Run the viewer until interrupted."""
+    """Run the viewer until interrupted; the address is printed once it accepts requests."""
     import uvicorn
 
     app = create_app(paths)
     check_port(host, port)
-    print(f"esp viewer on http://{host}:{port}/ (Ctrl-C stops it)", flush=True)
+    server = uvicorn.Server(uvicorn.Config(app, host=host, port=port, log_level="warning"))
+
+    async def run() -> None:
+        task = asyncio.create_task(server.serve())
+        while not server.started and not task.done():
+            await asyncio.sleep(0.02)
+        if server.started:
+            print(f"esp viewer on http://{host}:{port}/ (Ctrl-C stops it)", flush=True)
+        await task
+
     try:
-        uvicorn.run(app, host=host, port=port, log_level="warning")
+        asyncio.run(run())
     except KeyboardInterrupt:
         pass
-    sys.stdout.flush()
     return 0
