@@ -44,23 +44,26 @@ class MutationRates:
       takes a new random value.
     """
 
-    parameter: float = 0.08
+    # A child should usually differ from its parent in a few places, not a dozen: a gait
+    # is refined by small steps (measured in a forward run at about 2.5 times these
+    # rates: about half of all offspring scored zero).
+    parameter: float = 0.03
     scale: float = 0.1
-    flip: float = 0.02
-    add_node: float = 0.15
-    remove_node: float = 0.1
-    add_wire: float = 0.15
-    remove_wire: float = 0.1
-    rewire: float = 0.2
-    add_muscle: float = 0.08
-    remove_muscle: float = 0.05
-    add_photoreceptor: float = 0.05
-    remove_photoreceptor: float = 0.04
-    add_segment: float = 0.06
-    remove_segment: float = 0.04
-    add_edge: float = 0.04
-    remove_edge: float = 0.04
-    recursive_limit: float = 0.05
+    flip: float = 0.005
+    add_node: float = 0.08
+    remove_node: float = 0.05
+    add_wire: float = 0.08
+    remove_wire: float = 0.05
+    rewire: float = 0.1
+    add_muscle: float = 0.04
+    remove_muscle: float = 0.02
+    add_photoreceptor: float = 0.02
+    remove_photoreceptor: float = 0.02
+    add_segment: float = 0.03
+    remove_segment: float = 0.02
+    add_edge: float = 0.02
+    remove_edge: float = 0.02
+    recursive_limit: float = 0.02
 
 
 @dataclass(frozen=True, kw_only=True)
