@@ -55,4 +55,4 @@ def test_the_live_session_follows_a_moved_light():
     session.advance(4.0)
     w, x, y, z = session.frame()["segments"][0][3:]
     assert math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) < -0.3
-    assert session.frame()["winners"] == [0]
+    assert session.frame()["winners"] == ["seek_light"]

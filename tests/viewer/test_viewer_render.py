@@ -46,12 +46,18 @@ def test_png_still_has_time_overlay_and_gif_animates(tmp_path, artifacts):
         assert g.n_frames == 5
 
 
-def test_a_trace_file_renders_and_drive_names_a_skill(tmp_path):
+def test_a_trace_file_renders_and_scene_and_drive_options_are_checked(tmp_path):
     trace = tmp_path / "t.json"
     assert esp("trace", SEEKER, "--out", trace).returncode == 0
     doc = json.loads(trace.read_text())
     assert doc["frames"]
     assert esp("render", trace, "--out", tmp_path / "t.png").returncode == 0
+    scene = tmp_path / "scene.json"
+    scene.write_text('{"schema": 1, "duration": 1.0, "lights": [{"position": [-1, 1, 0.2]}]}')
+    assert esp("render", SEEKER, "--scene", scene, "--out", tmp_path / "s.png").returncode == 0
+    scene.write_text('{"schema": 1, "lights": [{"position": "north"}]}')
+    proc = esp("render", SEEKER, "--scene", scene, "--out", tmp_path / "s2.png")
+    assert proc.returncode == 2 and "lights[0].position" in proc.stderr
     bad = esp("render", SEEKER, "--out", tmp_path / "d.png", "--drive", "jump=1")
     assert bad.returncode == 2
     assert "drive jump: no such skill" in bad.stderr

@@ -21,8 +21,10 @@ function query(sel) {
   return p.toString();
 }
 
+// A frame's winner per group: a skill name (trace schema), or a position in the group.
+const winnerName = (g, w) => (typeof w === "string" ? w : w >= 0 ? g[w] : null);
 function skillCaption(groups, winners) {
-  return (groups || []).map((g, i) => (winners && winners[i] >= 0 ? g[winners[i]] : null)).filter(Boolean).join(", ");
+  return (groups || []).map((g, i) => winnerName(g, (winners || [])[i])).filter(Boolean).join(", ");
 }
 
 // -- views ---------------------------------------------------------------------------
@@ -147,7 +149,7 @@ function startLive() {
       liveWorld.setFrame(msg);
       const skill = skillCaption(live.groups, msg.winners);
       $("live-overlay").textContent = `t = ${msg.t.toFixed(2)} s` + (skill ? `   skill: ${skill}` : "") + (msg.failure ? `   stopped: ${msg.failure}` : "");
-      $("winners").textContent = (live.groups || []).map((g, i) => `group ${i + 1}: ${msg.winners[i] >= 0 ? g[msg.winners[i]] : "none"}`).join("; ");
+      $("winners").textContent = (live.groups || []).map((g, i) => `group ${i + 1}: ${winnerName(g, msg.winners[i]) || "none"}`).join("; ");
       if (app.view === "brain") brain.setActivity(msg.nodes);
     } else if (msg.type === "error") {
       live.errors.push(msg.message);

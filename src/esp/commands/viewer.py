@@ -42,7 +42,7 @@ def add_commands(sub: Any, handlers: dict[str, Any]) -> None:
     p.add_argument("--duration", type=float, help="seconds to show (default: all)")
     p.add_argument("--at", type=float, help="time in s of a .png still (default: middle)")
     p.add_argument("--task", default="forward", help="task whose scenario a genome runs")
-    p.add_argument("--scene", type=Path, help="scene JSON file (lights, floor friction)")
+    p.add_argument("--scene", type=Path, help="scene file, JSON or TOML (docs/scene.md)")
     p.add_argument("--drive", type=_drive, action="append", default=[],
                    metavar="SKILL=VALUE", help="hold a skill's sigma node (repeatable)")
     handlers["render"] = cmd_render
@@ -68,8 +68,8 @@ def cmd_render(args: argparse.Namespace) -> int:
 
     _require("render")
     choose_backend()
+    from esp.sim.scenefile import load_scene_file
     from esp.viewer.render import FORMATS, RenderOptions, render_trace
-    from esp.viewer.scenes import load_scene
     from esp.viewer.traces import load_any
 
     if args.out.suffix.lower() not in FORMATS:
@@ -77,7 +77,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     width, height = _size(args.size)
     kw: dict[str, Any] = {"task": args.task}
     if args.scene:
-        kw["scene"] = load_scene(args.scene)
+        kw["scene_file"] = load_scene_file(args.scene)
     if args.drive:
         kw["drive_names"] = dict(args.drive)
     if args.duration is not None:

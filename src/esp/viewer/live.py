@@ -116,7 +116,7 @@ class LiveSession:
                                     CHUNK_STEPS)
 
     def frame(self) -> dict:
-        """The latest state as a trace frame (plus `failure`)."""
+        """The latest state as a trace frame (docs/trace.md; plus `failure`)."""
         d, ix, s = self.data, self.index, self.state
         pose = np.concatenate([d.xpos[ix.segment_bodies], d.xquat[ix.segment_bodies]], axis=1)
         contacts = [[i, round(float(v), 4)]
@@ -130,6 +130,8 @@ class LiveSession:
             "nodes": np.round(s.out, 4).tolist(),
             "lights": np.round(d.xpos[ix.light_bodies], 4).tolist(),
             "contacts": contacts,
-            "winners": s.winners[: self.brain.n_groups].tolist(),
+            "winners": [None if w < 0 else group[w] for group, w in
+                        zip(self.genome.pandemonium, s.winners[: self.brain.n_groups].tolist(),
+                            strict=False)],
             "failure": self.failure,
         }

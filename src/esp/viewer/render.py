@@ -76,10 +76,15 @@ def render_spec(trace: dict) -> mujoco.MjSpec:
 
 
 def skill_in_control(trace: dict, frame: dict) -> str:
-    """Names of the pandemonium winners of a frame ('' when none or no groups)."""
+    """Names of the pandemonium winners of a frame ('' when none or no groups).
+    Winners are skill names (null: none); positions within the group are read too."""
     groups = trace["static"].get("pandemonium") or []
-    names = [group[w] for group, w in zip(groups, frame.get("winners") or [], strict=False)
-             if 0 <= w < len(group)]
+    names = []
+    for group, w in zip(groups, frame.get("winners") or [], strict=False):
+        if isinstance(w, str):
+            names.append(w)
+        elif isinstance(w, int) and 0 <= w < len(group):
+            names.append(group[w])
     return ", ".join(names)
 
 

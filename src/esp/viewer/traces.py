@@ -87,8 +87,10 @@ def genome_meta(genome: Genome) -> dict:
 def make_trace(genome: Genome, *, task: str = "forward", params: dict | None = None,
                scene: Scene | None = None, drive: dict[int, float] | None = None,
                duration: float | None = None, record_every: int = 4,
-               meta: dict | None = None) -> dict:
-    """Simulate `genome` on the task's first scenario and return the trace document."""
+               meta: dict | None = None, scene_file=None) -> dict:
+    """Simulate `genome` on the task's first scenario and return the trace document.
+    scene_file: an esp.sim.scenefile.SceneFile (docs/scene.md) replacing the task's scene,
+    light paths, start pose and, where it gives them, duration and settle time."""
     import numpy as np
 
     from esp.body.express import express
@@ -104,10 +106,20 @@ def make_trace(genome: Genome, *, task: str = "forward", params: dict | None = N
     parsed = t.parse_params(dict(request.params))
     rng = np.random.default_rng(np.random.SeedSequence([request.seed, 0x5CE2]))
     scenario = list(t.scenarios(parsed, rng))[0]
+    if scene_file is not None:
+        scene = scene_file.scene
+        scenario = replace(scenario, scene=scene, light_paths=scene_file.light_paths,
+                           duration=scene_file.duration or scenario.duration,
+                           settle=scenario.settle if scene_file.settle is None
+                           else scene_file.settle)
     world = scene_for(genome, scene if scene is not None else scenario.scene)
     paths = scenario.light_paths if len(world.lights) == len(scenario.scene.lights) else ()
     plan = express(genome)
     built = build_model(plan, world)
+    if scene_file is not None:
+        from esp.sim.scenefile import apply_start_pose
+
+        apply_start_pose(built.model, scene_file.start_position, scene_file.start_yaw)
     brain = compile_brain(genome, [m.ref for m in plan.muscles],
                           [r.ref for r in plan.receptors])
     config = RolloutConfig(duration=scenario.duration if duration is None else duration,
