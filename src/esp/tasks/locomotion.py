@@ -4,10 +4,11 @@ Fitness interleaves an efficiency score into a discretised speed score:
     fitness = step * (floor(s / step) + e) / s_max
 s is the speed of the creature's centre of mass over the measured period, taken as
 straight-line horizontal displacement over time (so circling or jittering in place
-earns nothing), less the larger displacement of its two twins (esp.tasks.twins: every muscle slack, and
-every muscle held at its mean activation), capped at s_max; e in [0, 1] is efficiency, 1 / (1 + cost of
-transport), with cost of transport = muscle work / (mass * g * distance). Speed is
-the primary factor; among creatures of about the same speed the efficient one wins.
+earns nothing), less the larger displacement of its two twins (esp.tasks.twins: every
+muscle slack, and every muscle held at its mean activation), capped at s_max; e in
+[0, 1] is efficiency, 1 / (1 + cost of transport), with cost of transport = muscle work
+/ (mass * g * distance). Speed is the primary factor; among creatures of about the same
+speed the efficient one wins.
 
 What cannot be cheated, and why:
 - measurement starts after `settle` seconds, and whatever distance a twin covers
