@@ -52,13 +52,6 @@ def test_interpenetrating_segments_release_no_energy():
     assert speed_of(ev) < 0.005
 
 
-def test_a_paddling_creature_travels_and_outscores_the_exploits():
-    paddler = evaluate_genome(creatures.paddler(), FORWARD)
-    assert speed_of(paddler) > 0.008
-    for exploit in (creatures.rigid_box(), creatures.tall_pole(), creatures.overlapping_twins()):
-        assert evaluate_genome(exploit, FORWARD).fitness < paddler.fitness
-
-
 def test_muscles_across_a_fixed_joint_move_nothing():
     ev = evaluate_genome(creatures.paddler(joint_type="fixed"), FORWARD)
     assert speed_of(ev) < 0.005

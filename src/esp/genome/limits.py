@@ -35,14 +35,14 @@ class MorphologyLimits:
     max_inputs: cap on the inputs of one variable-arity (sigma) node.
     """
 
-    half_size: tuple[float, float] = (0.03, 0.4)
-    density: tuple[float, float] = (300.0, 1500.0)
+    half_size: tuple[float, float] = (0.03, 0.25)
+    density: tuple[float, float] = (300.0, 1200.0)
     friction: tuple[float, float] = (0.2, 1.5)
     recursive_limit: tuple[int, int] = (1, 4)
     joint_scale: tuple[float, float] = (0.6, 1.4)
     orientation: tuple[float, float] = (-math.pi, math.pi)
     direction: tuple[float, float] = (-1.0, 1.0)
-    muscle_strength: tuple[float, float] = (20.0, 3000.0)
+    muscle_strength: tuple[float, float] = (20.0, 6000.0)
     max_segments: int = DEFAULT_MAX_SEGMENTS
     max_brain_nodes: int = 200
     max_muscles: int = 48

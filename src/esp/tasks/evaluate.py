@@ -97,8 +97,8 @@ def evaluate_genome(genome, request: EvalRequest) -> Evaluation:
         if result.failure:
             return Evaluation(0.0, f"{scenario.name}: {result.failure}",
                               {"scenario": scenario.name})
-        twins = run_twins(task.twins, genome, request, scenario, built, brain, result,
-                          run_scenario)
+        names = task.twins if task.needs_twins(params, scenario, result) else ()
+        twins = run_twins(names, genome, request, scenario, built, brain, result, run_scenario)
         for name, twin in twins.items():
             if twin.failure:
                 return Evaluation(0.0, f"{scenario.name} ({name} twin): {twin.failure}",

@@ -15,6 +15,8 @@ What cannot be cheated, and why:
   (falling over, then rolling on as a rigid wheel, creeping down its own imbalance
   with its muscles held, bouncing, solver artefacts) is subtracted, so only travel that
   changing muscle activations produce is paid for;
+- a creature slower than one `step` before the twins are subtracted scores 0 (and its
+  twins are not even rolled out);
 - a creature without working muscles cannot move on flat ground after settling;
 - limbs flung above the speed cap, non-finite states and MuJoCo warnings end the
   rollout as a failure (fitness 0), see esp.sim.rollout;
@@ -76,8 +78,15 @@ class ForwardLocomotion(Task):
         return [Scenario(name="flat", scene=Scene(), duration=params.duration,
                          settle=params.settle)]
 
+    def needs_twins(self, params: ForwardParams, scenario: Scenario, result) -> bool:
+        return horizontal_travel(result)[0] / scenario.duration >= params.step
+
     def score(self, params: ForwardParams, scenario: Scenario, result, built, twins=None):
         distance, delta = horizontal_travel(result)
+        if not self.needs_twins(params, scenario, result):
+            # Slower than one discretisation step before any twin is subtracted: nothing
+            # here can count (and the twin rollouts were skipped).
+            distance = 0.0
         passive_distance = max((horizontal_travel(t)[0] for t in (twins or {}).values()),
                                default=0.0)
         distance = max(0.0, distance - passive_distance)

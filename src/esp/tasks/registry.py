@@ -67,6 +67,12 @@ class Task(ABC):
     def scenarios(self, params, rng: np.random.Generator) -> Sequence[Scenario]:
         """The scenarios one evaluation runs (all share one scene layout)."""
 
+    def needs_twins(self, params, scenario: Scenario, result) -> bool:
+        """Whether this rollout could score at all once its twins are subtracted; a task
+        may say no (e.g. a creature that did not even move) and save the twin rollouts,
+        and `score` then gets no twins and must score it as nothing."""
+        return True
+
     @abstractmethod
     def score(self, params, scenario: Scenario, result, built, twins: Mapping | None = None
               ) -> tuple[float, dict]:
