@@ -15,7 +15,6 @@ import signal
 import sqlite3
 
 from esp.genome.codec import genome_from_dict
-from esp.genome.limits import DEFAULT_LIMITS
 from esp.tasks.evaluate import evaluate, evaluate_genome
 
 
@@ -54,13 +53,13 @@ def dies_on(target: str, how: str, genome: dict, request) -> object:
     return evaluate(genome, request)
 
 
-# Strong enough to fling a limb past the speed cap; only these tests decode past the limit.
-WILD_LIMITS = dataclasses.replace(DEFAULT_LIMITS, muscle_strength=(20.0, 1e9))
-
-
-def evaluate_beyond_limits(genome: dict, request) -> object:
-    """The real evaluation of a genome decoded with a muscle cap far above the legal one."""
-    return evaluate_genome(genome_from_dict(genome, limits=WILD_LIMITS), request)
+def evaluate_amplified(genome: dict, request) -> object:
+    """The real evaluation of a genome whose muscles are made 20000 times stronger than
+    it says: far past the legal cap, strong enough to fling a limb past the speed cap."""
+    g = genome_from_dict(genome)
+    g = dataclasses.replace(g, muscles=tuple(dataclasses.replace(m, strength=m.strength * 2e4)
+                                             for m in g.muscles))
+    return evaluate_genome(g, request)
 
 
 def stored_results(folder) -> tuple:
