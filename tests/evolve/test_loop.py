@@ -13,9 +13,10 @@ from esp.evolve.population import Variation, diversity
 from esp.evolve.settings import EvolutionSettings, ShapingStage
 from esp.store.db import RunStore
 
+# A fine speed step, so the short rollouts still give fitness that differs.
 SETTINGS = EvolutionSettings(population=6, generations=3, elite=2, seed=5,
-                             task_params={"duration": 0.5}, crossover_rate=0.3,
-                             graft_rate=0.2)
+                             task_params={"duration": 0.5, "step": 0.0005},
+                             crossover_rate=0.3, graft_rate=0.2)
 
 
 def results(folder):
