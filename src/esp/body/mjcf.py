@@ -15,7 +15,7 @@ stays visible to the rollout.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import mujoco
@@ -25,12 +25,15 @@ from esp.body import shapes
 from esp.body.express import BodyPlan, mat_to_quat
 from esp.body.physics import DEFAULT_PHYSICS, PhysicsSettings
 from esp.errors import ExpressionError, InputError
-from esp.sim.world import Scene
+from esp.sim.world import DISC_HALF_THICKNESS, DISC_LIFT, DISC_RADIUS, SPIN_RATE, Scene
 
 # Depth (m) beyond which a pair touching in the expressed pose counts as interpenetrating.
 PENETRATION_TOLERANCE = 0.003
 SEGMENT_GROUP = 1  # geom group of segments (rays see groups 0-2)
 LIGHT_GROUP = 3  # geom group of light markers (invisible to rays, never collide)
+TARGET_GROUP = 4  # geom group of targets: they collide, but rays pass (their lights shine)
+TARGET_DENSITY = 300.0  # kg/m^3 of a target's discs
+SPIN_GAIN = 5.0  # N m s/rad: the stack's velocity servo, force = SPIN_GAIN * (rate - w)
 
 _INTEGRATORS = {
     "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
@@ -64,6 +67,7 @@ class BuiltModel:
     light_mocap: np.ndarray
     floor_geom: int
     excluded: tuple[tuple[int, int], ...]
+    target_mocap: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))
 
     def mjcf_xml(self) -> str:
         """The model as MJCF text (loads with mujoco.MjModel.from_xml_string)."""
@@ -188,16 +192,59 @@ def _build_spec(plan: BodyPlan, scene: Scene, physics: PhysicsSettings) -> mujoc
 
     for i, light in enumerate(scene.lights):
         lb = world.add_body(name=f"light{i}", mocap=True, pos=list(light.position))
-        lb.add_geom(
-            name=f"light{i}",
-            type=mujoco.mjtGeom.mjGEOM_SPHERE,
-            size=[0.04, 0, 0],
-            contype=0,
-            conaffinity=0,
-            group=LIGHT_GROUP,
-            rgba=[1.0, 0.9, 0.2, 1],
-        )
+        _light_marker(lb, i)
+    _add_targets(spec, scene)
     return spec
+
+
+def _light_marker(body, i: int) -> None:
+    body.add_geom(
+        name=f"light{i}",
+        type=mujoco.mjtGeom.mjGEOM_SPHERE,
+        size=[0.04, 0, 0],
+        contype=0,
+        conaffinity=0,
+        group=LIGHT_GROUP,
+        rgba=[1.0, 0.9, 0.2, 1],
+    )
+
+
+def _add_targets(spec: mujoco.MjSpec, scene: Scene) -> None:
+    """Targets (docs/architecture.md names): mocap body `target{t}` on the floor; a disc's
+    geom `target{t}_disc0` sits on it; a stack's discs `target{t}_disc{k}` and axle
+    `target{t}_axle` sit on child body `target{t}_spin`, turned by hinge and actuator
+    `target{t}_spin` (bias-only velocity servo, so no Python runs per step). Each disc's
+    light is body `light{l}` (after the free lights) on the non-spinning mocap body."""
+    world = spec.worldbody
+    light = len(scene.lights)
+    cyl = mujoco.mjtGeom.mjGEOM_CYLINDER
+    for t, target in enumerate(scene.targets):
+        x, y = target.position
+        base = world.add_body(name=f"target{t}", mocap=True, pos=[x, y, 0.0])
+        heights = target.disc_heights()
+        holder = base
+        colour = [0.2, 0.75, 0.3, 1] if not target.lethal else [0.85, 0.15, 0.15, 1]
+        if target.lethal:
+            holder = base.add_body(name=f"target{t}_spin")
+            holder.add_joint(name=f"target{t}_spin", type=mujoco.mjtJoint.mjJNT_HINGE,
+                             axis=[0, 0, 1])
+            half = (heights[-1] + DISC_HALF_THICKNESS - DISC_LIFT) / 2
+            holder.add_geom(name=f"target{t}_axle", type=cyl, size=[0.02, half, 0],
+                            pos=[0, 0, DISC_LIFT + half], density=TARGET_DENSITY,
+                            group=TARGET_GROUP, rgba=[0.3, 0.3, 0.3, 1])
+            spec.add_actuator(
+                name=f"target{t}_spin", trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                target=f"target{t}_spin", gaintype=mujoco.mjtGain.mjGAIN_FIXED,
+                gainprm=[0.0] + [0.0] * 9, biastype=mujoco.mjtBias.mjBIAS_AFFINE,
+                biasprm=[SPIN_GAIN * SPIN_RATE, 0.0, -SPIN_GAIN] + [0.0] * 7)
+        for k, z in enumerate(heights):
+            holder.add_geom(name=f"target{t}_disc{k}", type=cyl,
+                            size=[DISC_RADIUS, DISC_HALF_THICKNESS, 0], pos=[0, 0, z],
+                            density=TARGET_DENSITY, group=TARGET_GROUP,
+                            rgba=colour if k % 2 == 0 else [1, 1, 1, 1])
+            lb = base.add_body(name=f"light{light}", pos=[0, 0, z])
+            _light_marker(lb, light)
+            light += 1
 
 
 def _add_joint(body, s, physics: PhysicsSettings) -> None:
@@ -269,7 +316,8 @@ def build_model(
     n_seg, n_mus, n_rec = len(plan.segments), len(plan.muscles), len(plan.receptors)
     obj = mujoco.mjtObj
     receptor_sites = ids(obj.mjOBJ_SITE, [f"eye{k}" for k in range(n_rec)])
-    light_bodies = ids(obj.mjOBJ_BODY, [f"light{i}" for i in range(len(scene.lights))])
+    light_bodies = ids(obj.mjOBJ_BODY, [f"light{i}" for i in range(len(scene.all_lights))])
+    target_bodies = ids(obj.mjOBJ_BODY, [f"target{t}" for t in range(len(scene.targets))])
     segment_bodies = ids(obj.mjOBJ_BODY, [f"seg{i}" for i in range(n_seg)])
     return BuiltModel(
         model=model,
@@ -287,6 +335,7 @@ def build_model(
         light_mocap=model.body_mocapid[light_bodies].astype(np.int32),
         floor_geom=mujoco.mj_name2id(model, obj.mjOBJ_GEOM, "floor"),
         excluded=tuple(excluded),
+        target_mocap=model.body_mocapid[target_bodies].astype(np.int32),
     )
 
 

@@ -5,7 +5,10 @@ Per physics step n (brain time n * timestep), in this order:
 2. speed check: the fastest creature segment over `speed_cap` ends the rollout;
 3. sensors (esp.sim.sensors) -> one brain step (esp.brain.reference) -> muscle controls;
 4. `mj_step2`: forces and integration;
-5. creature-floor normal contact force; after `settle` s: muscle work
+5. creature-floor and creature-target normal contact forces (the first step each target is
+   touched; touching a dangerous target ends the rollout as `destroyed_step`, which is
+   not a failure); after `settle` s: the first step whose floor force reaches
+   `impact_force` (N) and the centre of mass then; muscle work
    sum |actuator force * tendon velocity| * dt, top segment speed, top floor force; the
    creature's centre of mass when measurement starts is `settled_com`;
 6. every `record_every` steps a frame (state of step 1, signals and outputs of step 3);
@@ -43,6 +46,9 @@ class ModelIndex:
     muscle_rest: rest length in m of each muscle (the muscle-length signal's scale).
     light_bodies: body id of each mocap light; light_mocap: its mocap index.
     falloff: light falloff distance in m; speed_cap: segment speed limit in m/s.
+    target_mocap: mocap index of each target body `target{t}`; target_lethal: 1 for a
+    dangerous target (it has a `target{t}_spin` hinge); geom_target: per geom, the
+    target it belongs to or -1.
     """
 
     model: mujoco.MjModel
@@ -57,6 +63,9 @@ class ModelIndex:
     floor_geom: int
     falloff: float
     speed_cap: float
+    target_mocap: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))
+    target_lethal: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))
+    geom_target: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))
 
 
 def index_by_names(
@@ -78,6 +87,16 @@ def index_by_names(
     sites = run(obj.mjOBJ_SITE, "eye")
     lights = run(obj.mjOBJ_BODY, "light")
     rest = model.tendon_length0[tendons] if muscle_rest is None else muscle_rest
+    targets = run(obj.mjOBJ_BODY, "target")
+    lethal = [int(mujoco.mj_name2id(model, obj.mjOBJ_JOINT, f"target{t}_spin") >= 0)
+              for t in range(len(targets))]
+    geom_target = np.full(model.ngeom, -1, np.int32)
+    for g in range(model.ngeom if len(targets) else 0):
+        body = int(model.geom_bodyid[g])
+        while body > 0 and body not in targets:
+            body = int(model.body_parentid[body])
+        if body > 0:
+            geom_target[g] = int(np.flatnonzero(targets == body)[0])
     return ModelIndex(
         model=model,
         segment_bodies=run(obj.mjOBJ_BODY, "seg"),
@@ -91,6 +110,9 @@ def index_by_names(
         floor_geom=mujoco.mj_name2id(model, obj.mjOBJ_GEOM, "floor"),
         falloff=physics.light_falloff,
         speed_cap=physics.speed_cap,
+        target_mocap=model.body_mocapid[targets].astype(np.int32),
+        target_lethal=np.array(lethal, np.int32),
+        geom_target=geom_target,
     )
 
 
@@ -107,13 +129,16 @@ class RolloutConfig:
     """duration: measured time in s after settling; settle: s the brain and physics run
     before measurement starts; record_every: steps between frames; drive: brain node id
     -> value held every step (e.g. a skill's sigma node); light_paths: per light, None or
-    (t, position) waypoints linearly interpolated in brain time (held beyond the ends)."""
+    (t, position) waypoints linearly interpolated in brain time (held beyond the ends);
+    impact_force: N, a measured step whose creature-floor force reaches it is a ground
+    impact (`impact_step`); 0 records none."""
 
     duration: float
     settle: float = 0.5
     record_every: int = 10
     drive: Mapping[int, float] = field(default_factory=dict)
     light_paths: Sequence[LightPath | None] | None = None
+    impact_force: float = 0.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -133,6 +158,8 @@ class RolloutResult:
     light_positions: np.ndarray  # [F, L, 3]
     floor_force: np.ndarray  # [F, S] normal force of each segment on the floor, N
     floor_total: np.ndarray  # [F]
+    target_force: np.ndarray  # [F, T] normal force between creature and each target, N
+    target_touch: np.ndarray  # [T] first step the creature touched each target, -1 never
     muscle_work: float  # J, summed after settling
     max_speed: float  # m/s, fastest segment after settling
     max_floor_force: float  # N, largest creature-floor normal force after settling
@@ -141,6 +168,13 @@ class RolloutResult:
     timestep: float
     failure: str | None = None
     failure_step: int | None = None
+    destroyed_step: int | None = None  # step a dangerous target destroyed the creature
+    impact_step: int | None = None  # first measured step of a ground impact
+    impact_com: np.ndarray | None = None  # [3] centre of mass at that step
+
+    @property
+    def destroyed(self) -> bool:
+        return self.destroyed_step is not None
 
     @property
     def root_pos(self) -> np.ndarray:
@@ -186,22 +220,29 @@ def rollout(
     m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
     d = mujoco.MjData(m) if data is None else data
     mujoco.mj_resetData(m, d)
-    lights = scene.lights if scene is not None else ()
+    lights = scene.all_lights if scene is not None else ()
     if len(lights) != len(index.light_bodies):
         raise ValueError(f"scene has {len(lights)} lights, model has {len(index.light_bodies)}")
-    for light, mocap in zip(lights, index.light_mocap, strict=True):
+    targets = scene.targets if scene is not None else ()
+    if len(targets) != len(index.target_mocap):
+        raise ValueError(f"scene has {len(targets)} targets, model has "
+                         f"{len(index.target_mocap)}")
+    for light, mocap in zip(scene.lights if scene is not None else (), index.light_mocap,
+                            strict=False):
         d.mocap_pos[mocap] = light.position
+    for target, mocap in zip(targets, index.target_mocap, strict=True):
+        d.mocap_pos[mocap] = (*target.position, 0.0)
     overrides = {brain.row(node_id): float(v) for node_id, v in config.drive.items()}
     dt = float(m.opt.timestep)
     settle_steps = int(round(config.settle / dt))
     total = settle_steps + int(round(config.duration / dt))
     state = loop_py.LoopState(index, brain, [lt.strength for lt in lights], overrides,
-                              settle_steps, config.record_every, total)
+                              settle_steps, config.record_every, total, config.impact_force)
     paths = config.light_paths or ()
     run = loop_py.resolve_backend(backend)
     chunk = max(1, int(round(CHUNK_SECONDS / dt))) if any(p for p in paths) else total
     n = 0
-    while n < total and state.fail_code == 0:
+    while n < total and state.fail_code == 0 and state.destroyed_step < 0:
         for path, mocap in zip(paths, index.light_mocap, strict=False):
             if path:
                 d.mocap_pos[mocap] = light_position(path, n * dt)
@@ -224,7 +265,12 @@ def _result(state: loop_py.LoopState, steps: int, dt: float) -> RolloutResult:
         controls=r["ctrl"][:f], muscle_signals=r["muscle"][:f],
         receptor_signals=r["receptor"][:f], outputs=r["out"][:f], winners=r["winner"][:f],
         light_positions=r["light"][:f], floor_force=r["floor"][:f],
-        floor_total=r["floor_total"][:f],
+        floor_total=r["floor_total"][:f], target_force=r["target"][:f],
+        target_touch=state.target_touch[: state.n_targets].copy(),
+        destroyed_step=None if state.destroyed_step < 0 else state.destroyed_step,
+        impact_step=None if state.impact_step < 0 else state.impact_step,
+        impact_com=None if state.impact_step < 0
+        else state.acc[loop_py.ACC_IMPACT : loop_py.ACC_IMPACT + 3].copy(),
         muscle_work=float(state.acc[loop_py.ACC_WORK]),
         max_speed=float(state.acc[loop_py.ACC_MAXSPEED]),
         max_floor_force=float(state.acc[loop_py.ACC_MAXFLOOR]),

@@ -14,6 +14,10 @@ mistake is an InputError naming the file, the key and the reason.
     position = [2.0, 0.0, 0.3]
     strength = 1.0
     path = [[0.0, [2.0, 0.0, 0.3]], [10.0, [0.0, 2.0, 0.3]]]   # optional (t, position)
+    [[targets]]
+    kind = "stack"           # "disc" (vulnerable) or "stack" (dangerous, spinning)
+    position = [3.0, 1.0]    # centre on the floor, m
+    strength = 1.0           # each disc's light
 """
 
 from __future__ import annotations
@@ -29,10 +33,10 @@ import mujoco
 import numpy as np
 
 from esp.errors import InputError
-from esp.sim.world import Light, Scene
+from esp.sim.world import TARGET_KINDS, Light, Scene, Target
 
 SCHEMA = 1
-_KEYS = {"schema", "duration", "settle", "floor_friction", "start", "lights"}
+_KEYS = {"schema", "duration", "settle", "floor_friction", "start", "lights", "targets"}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -138,9 +142,35 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> SceneFile:
             last = t
             waypoints.append((t, _vector(source, f"{fld}.path[{k}][1]", w[1], 3)))
         paths.append(tuple(waypoints))
-    return SceneFile(scene=Scene(lights=tuple(lights), floor_friction=friction),
+    targets = _targets(source, data.get("targets", []))
+    return SceneFile(scene=Scene(lights=tuple(lights), floor_friction=friction,
+                                 targets=targets),
                      duration=duration, settle=settle, start_position=position,
                      start_yaw=yaw, light_paths=tuple(paths) if any(paths) else ())
+
+
+def _targets(source: str, raw_targets: Any) -> tuple[Target, ...]:
+    if not isinstance(raw_targets, list):
+        raise InputError(source, "targets", "expected a list of targets")
+    out = []
+    for i, raw in enumerate(raw_targets):
+        fld = f"targets[{i}]"
+        if not isinstance(raw, dict):
+            raise InputError(source, fld, "expected a table with kind and position")
+        for key in raw:
+            if key not in ("kind", "position", "strength"):
+                raise InputError(source, f"{fld}.{key}",
+                                 "unknown key (known: kind, position, strength)")
+        kind = raw.get("kind")
+        if kind not in TARGET_KINDS:
+            raise InputError(source, f"{fld}.kind",
+                             f"expected one of {', '.join(TARGET_KINDS)}, got {kind!r}")
+        if "position" not in raw:
+            raise InputError(source, f"{fld}.position", "missing")
+        pos = _vector(source, f"{fld}.position", raw["position"], 2)
+        strength = _number(source, f"{fld}.strength", raw.get("strength", 1.0), 0.0)
+        out.append(Target(kind=kind, position=pos, strength=strength))
+    return tuple(out)
 
 
 def apply_start_pose(model: mujoco.MjModel, position: tuple[float, float], yaw: float) -> None:

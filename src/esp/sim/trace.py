@@ -63,8 +63,10 @@ def _static(built, genome: Genome | None) -> dict:
            "lights": [{"index": i} for i in range(len(ix.light_bodies))]}
     scene = getattr(built, "scene", None)
     if scene is not None:
-        for entry, light in zip(out["lights"], scene.lights, strict=True):
+        for entry, light in zip(out["lights"], scene.all_lights, strict=True):
             entry["strength"] = float(light.strength)
+        out["targets"] = [{"index": t, "kind": tg.kind, "position": _r(tg.position),
+                           "lethal": tg.lethal} for t, tg in enumerate(scene.targets)]
     if genome is not None:
         out["brain"] = [{"id": n.id, "type": n.type, "inputs": list(n.inputs)}
                         for n in genome.brain]
@@ -102,6 +104,8 @@ def trace_to_dict(result: RolloutResult, built, genome: Genome | None = None,
             "nodes": _r(result.outputs[f]),
             "lights": _r(result.light_positions[f]),
             "contacts": contacts,
+            "targets": [[t, round(float(v), DIGITS)]
+                        for t, v in enumerate(result.target_force[f]) if v > 0.0],
             "winners": winners[f],
         })
     return {
@@ -115,6 +119,8 @@ def trace_to_dict(result: RolloutResult, built, genome: Genome | None = None,
             "failure_step": result.failure_step, "muscle_work": result.muscle_work,
             "max_speed": result.max_speed, "max_floor_force": result.max_floor_force,
             "settled_com": _r(result.settled_com),
+            "destroyed_step": result.destroyed_step, "impact_step": result.impact_step,
+            "target_touch": [int(v) for v in result.target_touch],
         },
     }
 

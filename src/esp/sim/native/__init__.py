@@ -62,6 +62,8 @@ class LoopStruct(ctypes.Structure):
         ("rec_ctrl", _P), ("rec_out", _P), ("rec_muscle", _P), ("rec_receptor", _P),
         ("rec_winner", _P), ("rec_light", _P), ("rec_floor", _P), ("rec_floor_total", _P),
         ("acc", _P), ("ist", _P),
+        ("n_targets", _I), ("geom_target", _P), ("target_lethal", _P), ("target_force", _P),
+        ("target_touch", _P), ("rec_target", _P), ("impact_force", _D),
     ]
 
 

@@ -14,8 +14,10 @@
 #include <mujoco/mujoco.h>
 
 enum { FAIL_NONE = 0, FAIL_NONFINITE = 1, FAIL_WARNING = 2, FAIL_SPEED = 3, FAIL_NODETYPE = 4 };
-enum { ACC_WORK = 0, ACC_MAXSPEED, ACC_MAXFLOOR, ACC_COMX, ACC_COMY, ACC_COMZ, ACC_FAILVALUE };
-enum { IST_FRAMES = 0, IST_FAILSTEP, IST_FAILCODE, IST_FAILINDEX, IST_SETTLED };
+enum { ACC_WORK = 0, ACC_MAXSPEED, ACC_MAXFLOOR, ACC_COMX, ACC_COMY, ACC_COMZ, ACC_FAILVALUE,
+       ACC_IMPACTX, ACC_IMPACTY, ACC_IMPACTZ };
+enum { IST_FRAMES = 0, IST_FAILSTEP, IST_FAILCODE, IST_FAILINDEX, IST_SETTLED, IST_DESTROYED,
+       IST_IMPACT };
 
 typedef struct {
   /* brain spec */
@@ -87,6 +89,15 @@ typedef struct {
   /* accumulators and status */
   double* acc;
   long long* ist;
+  /* targets (section 4.10): geom -> target index or -1; lethal flag per target */
+  int n_targets;
+  const int* geom_target;        /* [ngeom] */
+  const int* target_lethal;      /* [n_targets] */
+  double* target_force;          /* [n_targets] scratch: this step's normal force */
+  long long* target_touch;       /* [n_targets] first step touched, -1 never */
+  double* rec_target;            /* [frames, n_targets] */
+  /* ground impact: first measured step whose floor force reaches impact_force (N) */
+  double impact_force;
 } esp_loop;
 
 static double clip01(double v) {
@@ -247,20 +258,32 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
     double now = d->time;
     mj_step2(m, d);
 
-    /* normal force between creature segments and the floor, this step's contacts */
+    /* normal force between creature segments and the floor or a target, this step */
     double floor_total = 0.0;
+    int destroyed = 0;
     for (int s = 0; s < ns; s++) L->floor_seg[s] = 0.0;
+    for (int t = 0; t < L->n_targets; t++) L->target_force[t] = 0.0;
     for (int c = 0; c < d->ncon; c++) {
       const mjContact* con = d->contact + c;
-      int other;
+      int other, target = -1;
       if (con->geom[0] == L->floor_geom) other = con->geom[1];
       else if (con->geom[1] == L->floor_geom) other = con->geom[0];
-      else continue;
+      else if (L->n_targets > 0 && L->geom_target[con->geom[0]] >= 0) {
+        target = L->geom_target[con->geom[0]]; other = con->geom[1];
+      } else if (L->n_targets > 0 && L->geom_target[con->geom[1]] >= 0) {
+        target = L->geom_target[con->geom[1]]; other = con->geom[0];
+      } else continue;
       if (other < 0 || con->efc_address < 0) continue;
       int seg = L->body_segment[m->geom_bodyid[other]];
       if (seg < 0) continue;
       mjtNum f[6];
       mj_contactForce(m, d, c, f);
+      if (target >= 0) {
+        L->target_force[target] += f[0];
+        if (L->target_touch[target] < 0) L->target_touch[target] = n;
+        if (L->target_lethal[target]) destroyed = 1;
+        continue;
+      }
       L->floor_seg[seg] += f[0];
       floor_total += f[0];
     }
@@ -271,6 +294,11 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
       L->acc[ACC_WORK] += work;
       if (top > L->acc[ACC_MAXSPEED]) L->acc[ACC_MAXSPEED] = top;
       if (floor_total > L->acc[ACC_MAXFLOOR]) L->acc[ACC_MAXFLOOR] = floor_total;
+      if (L->impact_force > 0.0 && L->ist[IST_IMPACT] < 0 && floor_total >= L->impact_force) {
+        const mjtNum* c = d->subtree_com + 3 * L->segment_body[0];
+        L->ist[IST_IMPACT] = n;
+        L->acc[ACC_IMPACTX] = c[0]; L->acc[ACC_IMPACTY] = c[1]; L->acc[ACC_IMPACTZ] = c[2];
+      }
     }
     if (n == L->measure_from) {
       const mjtNum* com = d->subtree_com + 3 * L->segment_body[0];
@@ -297,8 +325,12 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
         memcpy(L->rec_light + 3 * (f * L->n_lights + l), d->xpos + 3 * L->light_body[l],
                3 * sizeof(double));
       L->rec_floor_total[f] = floor_total;
+      for (int t = 0; t < L->n_targets; t++)
+        L->rec_target[f * L->n_targets + t] = L->target_force[t];
     }
     done++;
+    /* touching a dangerous target ends the rollout: destroyed, not a physics failure */
+    if (destroyed) { L->ist[IST_DESTROYED] = n; break; }
     int bad = 0;
     for (int i = 0; i < m->nq && !bad; i++) bad = !isfinite(d->qpos[i]);
     for (int i = 0; i < m->nv && !bad; i++) bad = !isfinite(d->qvel[i]);

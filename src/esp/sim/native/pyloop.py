@@ -22,8 +22,9 @@ from esp.sim import native
 from esp.sim.sensors import muscle_length_signal, photoreceptor_signal
 
 FAIL_NONFINITE, FAIL_WARNING, FAIL_SPEED, FAIL_NODETYPE = 1, 2, 3, 4
-ACC_WORK, ACC_MAXSPEED, ACC_MAXFLOOR, ACC_COM, ACC_FAILVALUE = 0, 1, 2, 3, 6
+ACC_WORK, ACC_MAXSPEED, ACC_MAXFLOOR, ACC_COM, ACC_FAILVALUE, ACC_IMPACT = 0, 1, 2, 3, 6, 7
 IST_FRAMES, IST_FAILSTEP, IST_FAILCODE, IST_FAILINDEX, IST_SETTLED = 0, 1, 2, 3, 4
+IST_DESTROYED, IST_IMPACT = 5, 6
 
 
 def _i32(a) -> np.ndarray:
@@ -39,7 +40,7 @@ class LoopState:
 
     def __init__(self, index, spec: BrainSpec, strengths: Sequence[float],
                  overrides: dict[int, float], measure_from: int, record_every: int,
-                 total_steps: int):
+                 total_steps: int, impact_force: float = 0.0):
         m = index.model
         self.index, self.spec = index, spec
         self.measure_from, self.record_every = measure_from, max(1, int(record_every))
@@ -61,6 +62,12 @@ class LoopState:
         self.muscle_signal, self.ctrl = np.zeros(max(1, nm)), np.zeros(max(1, nm))
         self.receptor_signal = np.zeros(max(1, nr))
         self.floor_seg = np.zeros(max(1, ns))
+        nt = len(index.target_lethal)
+        self.n_targets, self.impact_force = nt, float(impact_force)
+        self.geom_target = _i32(index.geom_target if nt else np.full(1, -1))
+        self.target_lethal = _i32(index.target_lethal if nt else np.zeros(1))
+        self.target_force = np.zeros(max(1, nt))
+        self.target_touch = np.full(max(1, nt), -1, np.int64)
         frames = total_steps // self.record_every + 1
         self.max_frames = frames
         self.rec = {
@@ -70,10 +77,12 @@ class LoopState:
             "muscle": np.zeros((frames, nm)), "receptor": np.zeros((frames, nr)),
             "winner": np.zeros((frames, g), np.int32), "light": np.zeros((frames, nl, 3)),
             "floor": np.zeros((frames, ns)), "floor_total": np.zeros(frames),
+            "target": np.zeros((frames, nt)),
         }
-        self.acc = np.zeros(8)
+        self.acc = np.zeros(12)
         self.ist = np.zeros(8, np.int64)
         self.ist[IST_FAILSTEP] = -1
+        self.ist[IST_DESTROYED] = self.ist[IST_IMPACT] = -1
         self.brain: ReferenceBrain | None = None
         self.struct: native.LoopStruct | None = None
 
@@ -83,6 +92,8 @@ class LoopState:
     fail_step = property(lambda self: int(self.ist[IST_FAILSTEP]))
     fail_index = property(lambda self: int(self.ist[IST_FAILINDEX]))
     fail_value = property(lambda self: float(self.acc[ACC_FAILVALUE]))
+    destroyed_step = property(lambda self: int(self.ist[IST_DESTROYED]))
+    impact_step = property(lambda self: int(self.ist[IST_IMPACT]))
 
     def fail(self, n: int, code: int, index: int = 0, value: float = 0.0) -> None:
         self.ist[IST_FAILSTEP], self.ist[IST_FAILCODE] = n, code
@@ -104,7 +115,8 @@ class LoopState:
         ptr = {k: v.ctypes.data for k, v in keep.items()}
         for name in ("out", "prev", "dprev", "delay_buf", "delay_pos", "delay_count",
                      "winners", "override_row", "override_value", "body_segment",
-                     "muscle_signal", "receptor_signal", "ctrl", "floor_seg", "acc", "ist"):
+                     "muscle_signal", "receptor_signal", "ctrl", "floor_seg", "acc", "ist",
+                     "geom_target", "target_lethal", "target_force", "target_touch"):
             ptr[name] = getattr(self, name).ctypes.data
         ptr["light_strength"] = self.strengths.ctypes.data
         for name, arr in self.rec.items():
@@ -116,6 +128,7 @@ class LoopState:
             n_segments=len(ix.segment_bodies), floor_geom=ix.floor_geom,
             speed_cap=ix.speed_cap, measure_from=self.measure_from,
             record_every=self.record_every, max_frames=self.max_frames,
+            n_targets=self.n_targets, impact_force=self.impact_force,
             **ptr,
         )
 
@@ -138,17 +151,27 @@ def _top_speed(state: LoopState, m, d, vel: np.ndarray) -> tuple[float, int]:
     return top, top_seg
 
 
-def _floor_forces(state: LoopState, m, d, f6: np.ndarray) -> float:
+def _floor_forces(state: LoopState, m, d, n: int, f6: np.ndarray) -> tuple[float, bool]:
+    """Creature-floor normal force (and per target, creature-target force, first touch);
+    True when a dangerous target was touched this step."""
     floor = state.index.floor_geom
     total = 0.0
+    destroyed = False
     state.floor_seg[:] = 0.0
+    state.target_force[:] = 0.0
+    geom_target, nt = state.geom_target, state.n_targets
     geoms, efc = d.contact.geom, d.contact.efc_address
     for c in range(d.ncon):
         g0, g1 = int(geoms[c][0]), int(geoms[c][1])
+        target = -1
         if g0 == floor:
             other = g1
         elif g1 == floor:
             other = g0
+        elif nt > 0 and geom_target[g0] >= 0:
+            target, other = int(geom_target[g0]), g1
+        elif nt > 0 and geom_target[g1] >= 0:
+            target, other = int(geom_target[g1]), g0
         else:
             continue
         if other < 0 or efc[c] < 0:
@@ -157,9 +180,16 @@ def _floor_forces(state: LoopState, m, d, f6: np.ndarray) -> float:
         if seg < 0:
             continue
         mujoco.mj_contactForce(m, d, c, f6)
+        if target >= 0:
+            state.target_force[target] += f6[0]
+            if state.target_touch[target] < 0:
+                state.target_touch[target] = n
+            if state.target_lethal[target]:
+                destroyed = True
+            continue
         state.floor_seg[seg] += f6[0]
         total += float(f6[0])
-    return total
+    return total, destroyed
 
 
 def _record(state: LoopState, d, now: float, floor_total: float) -> None:
@@ -179,6 +209,7 @@ def _record(state: LoopState, d, now: float, floor_total: float) -> None:
     r["winner"][f] = state.winners[: state.spec.n_groups]
     r["light"][f] = d.xpos[ix.light_bodies]
     r["floor_total"][f] = floor_total
+    r["target"][f] = state.target_force[: state.n_targets]
 
 
 def python_steps(state: LoopState, m: mujoco.MjModel, d: mujoco.MjData, n0: int, k: int) -> int:
@@ -214,7 +245,7 @@ def python_steps(state: LoopState, m: mujoco.MjModel, d: mujoco.MjData, n0: int,
         d.ctrl[ix.actuators] = state.ctrl[:nm]
         now = float(d.time)
         mujoco.mj_step2(m, d)
-        floor_total = _floor_forces(state, m, d, f6)
+        floor_total, destroyed = _floor_forces(state, m, d, n, f6)
         if n >= state.measure_from:
             work = 0.0
             for j in range(nm):
@@ -225,12 +256,19 @@ def python_steps(state: LoopState, m: mujoco.MjModel, d: mujoco.MjData, n0: int,
                 state.acc[ACC_MAXSPEED] = top
             if floor_total > state.acc[ACC_MAXFLOOR]:
                 state.acc[ACC_MAXFLOOR] = floor_total
+            if (state.impact_force > 0.0 and state.ist[IST_IMPACT] < 0
+                    and floor_total >= state.impact_force):
+                state.ist[IST_IMPACT] = n
+                state.acc[ACC_IMPACT : ACC_IMPACT + 3] = d.subtree_com[ix.segment_bodies[0]]
         if n == state.measure_from:
             state.acc[ACC_COM : ACC_COM + 3] = d.subtree_com[ix.segment_bodies[0]]
             state.ist[IST_SETTLED] = 1
         if n % state.record_every == 0 and state.ist[IST_FRAMES] < state.max_frames:
             _record(state, d, now, floor_total)
         done += 1
+        if destroyed:
+            state.ist[IST_DESTROYED] = n
+            break
         if not (np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all()):
             state.fail(n, FAIL_NONFINITE)
             break
