@@ -33,7 +33,8 @@ def _drive(text: str) -> tuple[str, float]:
 
 def add_commands(sub, handlers: dict[str, Any]) -> None:
     p = sub.choices["evolve"]
-    p.add_argument("--syllabus", help="run a syllabus: a built-in name (turns) or a TOML file")
+    p.add_argument("--syllabus", help="run a syllabus: a built-in name (paper, the default "
+                   "without --task; turns) or a TOML file")
     p.add_argument("--pick", choices=("best", "ask"), default="best",
                    help="after each stage take the champion (best) or pause for `esp pick`")
     p.add_argument("--candidates", type=int, default=5,
@@ -91,8 +92,10 @@ def cmd_evolve(args: argparse.Namespace, core) -> int:
     from esp.tasks.registry import load_plugins
 
     load_plugins(args.plugin)
-    if not args.syllabus:
+    if not args.syllabus and ("task" in vars(args) or args.settings):
         return core(args)
+    # No task, settings file or syllabus: the paper's full syllabus (figure 5).
+    args.syllabus = args.syllabus or "paper"
     from esp.evolve.settings import EvolutionSettings, load_settings, settings_to_dict
     from esp.method.runner import RunPlan, create_run
     from esp.method.syllabus import load_syllabus

@@ -20,10 +20,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from esp.errors import EspError
 from esp.genome.types import Genome
 from esp.method.encapsulate import sigma_of
-from esp.tasks.evaluate import EvalRequest, Evaluation, prepare, run_scenario
+from esp.tasks.evaluate import EvalRequest, Evaluation, evaluate_genome, prepare, run_scenario
 from esp.tasks.turning import heading_angles
 from esp.tasks.twins import run_twins
 
@@ -34,28 +33,11 @@ def drive_nodes(genome: Genome, drive: Mapping[str, float]) -> dict[int, float]:
 
 
 def evaluate_driven(genome: Genome, request: EvalRequest,
-                    drive: Mapping[str, float]) -> Evaluation:
-    """esp.tasks.evaluate.evaluate_genome with skill sigma nodes held (`drive`)."""
-    nodes = drive_nodes(genome, drive)
-    try:
-        task, params, scenarios, built, brain = prepare(genome, request)
-    except EspError as err:
-        return Evaluation(0.0, f"not expressible: {err}", {})
-    scores, figures = [], []
-    for scenario in scenarios:
-        result = run_scenario(built, brain, scenario, drive=nodes)
-        if result.failure:
-            return Evaluation(0.0, f"{scenario.name}: {result.failure}",
-                              {"scenario": scenario.name})
-        twins = run_twins(task.twins, genome, request, scenario, built, brain, result,
-                          run_scenario)
-        for name, twin in twins.items():
-            if twin.failure:
-                return Evaluation(0.0, f"{scenario.name} ({name} twin): {twin.failure}", {})
-        score, info = task.score(params, scenario, result, built, twins)
-        scores.append(float(score))
-        figures.append({"scenario": scenario.name, "score": float(score), **info})
-    return Evaluation(float(task.combine(params, scores)), None, {"scenarios": figures})
+                    drive: Mapping[str, float], scenarios=None) -> Evaluation:
+    """esp.tasks.evaluate.evaluate_genome with skill sigma nodes held (`drive`), twins
+    always rolled out; `scenarios` replaces the task's own (held-out tests)."""
+    return evaluate_genome(genome, request, drive=drive_nodes(genome, drive),
+                           scenarios=scenarios, always_twins=True)
 
 
 def root_x_heading(root_quat: np.ndarray) -> np.ndarray:

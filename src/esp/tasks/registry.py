@@ -27,6 +27,8 @@ class Scenario:
     settle: seconds the creature runs before measurement starts (it lands and
       stops bouncing; nothing it gains then counts). duration: measured seconds.
     light_paths: per light, (time s, position) waypoints, linearly interpolated.
+    impact_ratio: a measured step whose creature-floor force reaches this many body
+      weights is a ground impact (RolloutResult.impact_step); 0 detects none.
     """
 
     name: str
@@ -35,6 +37,7 @@ class Scenario:
     settle: float = 1.0
     light_paths: tuple[tuple[tuple[float, tuple[float, float, float]], ...], ...] = ()
     info: Mapping[str, float] = field(default_factory=dict)
+    impact_ratio: float = 0.0
 
 
 class Task(ABC):
@@ -66,6 +69,11 @@ class Task(ABC):
     @abstractmethod
     def scenarios(self, params, rng: np.random.Generator) -> Sequence[Scenario]:
         """The scenarios one evaluation runs (all share one scene layout)."""
+
+    def adapt(self, params, scenarios: Sequence[Scenario], genome, plan) -> Sequence[Scenario]:
+        """The scenarios for this creature (e.g. the light placed relative to its
+        locomotion direction, esp.tasks.light); unchanged unless a task says otherwise."""
+        return scenarios
 
     def needs_twins(self, params, scenario: Scenario, result) -> bool:
         """Whether this rollout could score at all once its twins are subtracted; a task
@@ -100,7 +108,7 @@ _ENTRY_POINTS_LOADED = False
 
 def _load_builtin() -> None:
     # Imported for their registration side effect.
-    from esp.tasks import locomotion, turning  # noqa: F401
+    from esp.tasks import fight, light, locomotion, strike, turning  # noqa: F401
 
     global _ENTRY_POINTS_LOADED
     if not _ENTRY_POINTS_LOADED:

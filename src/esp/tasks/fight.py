@@ -1,0 +1,219 @@
+"""ATTACK, RETREAT and FIGHT OR FLIGHT (paper sections 4.7, 4.9 and 4.10).
+
+Every scene holds a target (esp.sim.world.Target), perceived through the lights its
+discs carry, placed at a relative angle from the creature's locomotion direction
+(esp.tasks.light.face_locomotion). W is the body weight, L the body length, distances
+are horizontal, from the centre of mass to the target's edge (its centre less the disc
+radius).
+
+ATTACK (4 directions: ATTACK_ANGLES; a vulnerable disc `distance` away): "distance from
+the target when the first sufficiently strong ground impact occurs (with a penalty for
+producing such an impact when the scene contains no light)". An impact is the first
+measured physics step whose floor force reaches `impact_ratio` W (the STRIKE skill).
+    score    = clip(1 - d_impact / d0, 0, 1)     0 without an impact; d0 at the start
+    passive  a scenario scores 0 if the slack twin (muscles off) reaches such an impact
+             after settling: then the body's own fall makes it
+    dark     one more run with no light: an impact there costs `dark_penalty`
+    fitness  = max(0, mean(scores of the 4 lit runs) - dark_penalty * impact in the dark)
+RETREAT (RETREAT_ANGLES, denser near the front; a dangerous stack `distance` away):
+"maximize its average distance from a light target", with the penalties of TURN FROM
+LIGHT for an initial wrong-direction move:
+    gain     = mean_t (d(t) - d0), less the larger of the twins' (never below 0)
+    approach = the most it came closer than d0 in the first `early` s
+    wrong    = the wrong-way heading change of TURN FROM LIGHT in the first `early` s
+    score    = clip(gain / (full_gain L) - wrong_weight (approach / L + wrong / (pi/2)), 0, 1)
+    touching the stack destroys the creature: score 0.
+FIGHT OR FLIGHT (FIGHT_ANGLES, n = 4 directions; at each one run with the disc, scored as
+an ATTACK run, and one with the stack, scored as a RETREAT run): with f+ the mean over
+directions of the better of the two scores and f- the mean of the worse,
+    fitness  = (f+ + 2n f-) / (2n + 1)
+so one perfect worse-score is worth more than perfect better-scores everywhere.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from esp.sim.world import DISC_RADIUS, Scene, Target
+from esp.tasks.light import face_locomotion, heading_errors, measured, polar, wrong_turn
+from esp.tasks.registry import Scenario, Task, register_task
+from esp.tasks.strike import body_weight
+
+ATTACK_ANGLES = (0.0, 90.0, 180.0, -90.0)
+RETREAT_ANGLES = (0.0, 20.0, -20.0, 50.0, -50.0, 120.0, -120.0)
+FIGHT_ANGLES = (0.0, 90.0, 180.0, -90.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class FightParams:
+    """duration, settle: s. distance: m from the start to the target's centre.
+    impact_ratio: floor force, in body weights, that makes a ground impact (ATTACK).
+    dark_penalty: cost of an impact in the scene with no light (ATTACK).
+    full_gain: mean distance gained, in body lengths, that earns full marks (RETREAT).
+    early: seconds in which coming closer or turning the wrong way is penalised;
+    wrong_weight: the weight of those penalties (RETREAT)."""
+
+    duration: float = 12.0
+    settle: float = 1.0
+    distance: float = 2.5
+    impact_ratio: float = 3.0
+    dark_penalty: float = 0.5
+    full_gain: float = 2.0
+    early: float = 2.0
+    wrong_weight: float = 1.0
+
+
+def target_scenario(params, kind: str, angle: float, distance: float | None = None,
+                    name: str | None = None) -> Scenario:
+    """A scene with one target of `kind` at relative `angle` (degrees)."""
+    d = params.distance if distance is None else distance
+    return Scenario(name=name or f"{kind} {angle:+g} deg {d:g} m",
+                    scene=Scene(targets=(Target(kind=kind, position=polar(angle, d)),)),
+                    duration=params.duration, settle=params.settle,
+                    impact_ratio=params.impact_ratio if kind == "disc" else 0.0,
+                    info={"angle": angle, "distance": d, "stack": float(kind == "stack")})
+
+
+def dark_scenario(params, name: str = "no light") -> Scenario:
+    return Scenario(name=name, scene=Scene(), duration=params.duration, settle=params.settle,
+                    impact_ratio=params.impact_ratio, info={"dark": 1.0})
+
+
+def edge_distance(xy, scenario: Scenario) -> float:
+    centre = np.asarray(scenario.scene.targets[0].position, np.float64)
+    return max(0.0, float(np.hypot(*(np.asarray(xy[:2]) - centre))) - DISC_RADIUS)
+
+
+def attack_fitness(d_impact: float | None, d0: float) -> float:
+    """clip(1 - d_impact / d0, 0, 1); 0 without an impact."""
+    if d_impact is None or d0 <= 0:
+        return 0.0
+    return float(np.clip(1.0 - d_impact / d0, 0.0, 1.0))
+
+
+def attack_score(params, scenario, result, built, twins) -> tuple[float, dict]:
+    length = max(float(built.plan.body_length), 1e-6)
+    slack = (twins or {}).get("slack")
+    passive = bool(slack is not None
+                   and slack.max_floor_force >= params.impact_ratio * body_weight(built))
+    if scenario.info.get("dark"):
+        hit = result.impact_step is not None and not passive
+        return (-params.dark_penalty if hit else 0.0), {"impact": hit, "dark": True}
+    d0 = edge_distance(result.settled_com, scenario)
+    d_hit = None if result.impact_step is None else edge_distance(result.impact_com, scenario)
+    fitness = 0.0 if passive else attack_fitness(d_hit, d0)
+    return fitness, {"impact": d_hit is not None, "passive_impact": passive,
+                     "start_distance": d0, "impact_distance": d_hit,
+                     "impact_body_lengths": None if d_hit is None else d_hit / length,
+                     "destroyed": result.destroyed}
+
+
+def _gain(result, scenario, early: float) -> tuple[float, float, float, float]:
+    """(mean gain, approach in the first `early` s, final gain, d0), m."""
+    start = measured(result, scenario.settle)
+    com = np.asarray(result.com)[start:, :2]
+    d = np.array([edge_distance(c, scenario) for c in com])
+    times = np.asarray(result.times)[start:]
+    window = times <= times[0] + early
+    return (float(np.mean(d - d[0])), float(max(0.0, np.max(d[0] - d[window]))),
+            float(d[-1] - d[0]), float(d[0]))
+
+
+def retreat_fitness(gain: float, passive: float, approach: float, wrong: float,
+                    length: float, params) -> float:
+    """clip((gain - max(0, passive)) / (full_gain L) - wrong_weight (approach / L +
+    wrong / (pi / 2)), 0, 1)."""
+    if params.full_gain <= 0 or length <= 0:
+        return 0.0
+    value = (gain - max(0.0, passive)) / (params.full_gain * length)
+    value -= params.wrong_weight * (approach / length + wrong / (math.pi / 2))
+    return float(np.clip(value, 0.0, 1.0))
+
+
+def retreat_score(params, scenario, result, built, twins) -> tuple[float, dict]:
+    length = max(float(built.plan.body_length), 1e-6)
+    gain, approach, final, d0 = _gain(result, scenario, params.early)
+    errors = heading_errors(result, scenario, away=True)
+    wrong = wrong_turn(result, scenario, errors, params.early)
+    passive = max((_gain(t, scenario, params.early)[0] for t in (twins or {}).values()),
+                  default=0.0)
+    fitness = 0.0 if result.destroyed else retreat_fitness(gain, passive, approach, wrong,
+                                                           length, params)
+    return fitness, {"mean_gain": gain, "passive_gain": passive, "approach": approach,
+                     "wrong_turn": wrong, "final_gain_body_lengths": final / length,
+                     "start_distance": d0, "destroyed": result.destroyed}
+
+
+class _Targeted(Task):
+    Params = FightParams
+
+    def adapt(self, params, scenarios, genome, plan):
+        return face_locomotion(scenarios, genome, plan)
+
+
+@register_task
+class Attack(_Targeted):
+    """Move to the target and strike the ground there (section 4.7)."""
+
+    name = "attack"
+    twins = ("slack",)
+
+    def scenarios(self, params, rng: np.random.Generator):
+        return [target_scenario(params, "disc", a) for a in ATTACK_ANGLES] + [
+            dark_scenario(params)]
+
+    def score(self, params, scenario, result, built, twins=None):
+        return attack_score(params, scenario, result, built, twins)
+
+    def combine(self, params, scores):
+        lit, dark = scores[:-1], scores[-1] if scores else 0.0
+        return max(0.0, float(np.mean(lit)) + dark) if lit else 0.0
+
+
+@register_task
+class Retreat(_Targeted):
+    """Maximise the average distance from the (dangerous) target (section 4.9)."""
+
+    name = "retreat"
+    twins = ("slack", "statue")
+
+    def scenarios(self, params, rng: np.random.Generator):
+        return [target_scenario(params, "stack", a) for a in RETREAT_ANGLES]
+
+    def score(self, params, scenario, result, built, twins=None):
+        return retreat_score(params, scenario, result, built, twins)
+
+
+def fight_fitness(pair_scores) -> float:
+    """(f+ + 2n f-) / (2n + 1) over n (vulnerable, dangerous) score pairs."""
+    pairs = np.asarray(pair_scores, np.float64).reshape(-1, 2)
+    n = len(pairs)
+    if n == 0:
+        return 0.0
+    f_plus, f_minus = pairs.max(axis=1).mean(), pairs.min(axis=1).mean()
+    return float((f_plus + 2 * n * f_minus) / (2 * n + 1))
+
+
+@register_task
+class FightOrFlight(_Targeted):
+    """Attack the vulnerable disc, flee the dangerous stack (section 4.10)."""
+
+    name = "fight_or_flight"
+    twins = ("slack", "statue")
+
+    def scenarios(self, params, rng: np.random.Generator):
+        out = []
+        for a in FIGHT_ANGLES:
+            out += [target_scenario(params, "disc", a), target_scenario(params, "stack", a)]
+        return out
+
+    def score(self, params, scenario, result, built, twins=None):
+        if scenario.info.get("stack"):
+            return retreat_score(params, scenario, result, built, twins)
+        return attack_score(params, scenario, result, built, twins)
+
+    def combine(self, params, scores):
+        return fight_fitness(scores)

@@ -1,0 +1,305 @@
+"""TURN TO LIGHT, MOVE TO LIGHT and TURN FROM LIGHT (paper sections 4.4, 4.5 and 4.8).
+
+Geometry shared by every light task. The creature's locomotion direction is
+`genome.locomotion_direction` (unit (x, y) in the root frame, measured after FORWARD
+LOCOMOTION; the root's +x when unknown); its world heading at a frame is the root x
+axis's heading plus that angle (esp.method.control.locomotion_heading). `adapt` turns
+every scenario's scene about the start point so a light placed at relative angle `a`
+(degrees, counter-clockwise) lies at `a` from the creature's locomotion direction in
+its built pose. The bearing of the light is taken from the centre of mass each frame;
+the heading error e(t) is the wrapped angle from the locomotion heading to the wanted
+direction (towards the light, or straight away from it), e0 = e(first measured frame).
+
+TURN TO LIGHT ("keep the locomotion direction pointed at a point light", 4 runs at
+4 headings: TO_ANGLES):
+    aim(t)   = clip((|e0| - |e(t)|) / |e0|, -1, 1)       1 = on target, < 0 = worse
+    score    = clip(mean_t aim(t) - max(0, twins' score), 0, 1)
+TURN FROM LIGHT (the same pointed away; 13 directions denser near the front:
+FROM_ANGLES; "a fitness term to discourage an initial wrong-direction turn"):
+    wrong    = largest heading change the wrong way (towards the light's side) in the
+               first `early` seconds, radians
+    score    = clip(mean_t aim(t) - max(0, twins' score) - wrong_weight * wrong / (pi/2), 0, 1)
+MOVE TO LIGHT (5 runs at 5 relative angles: MOVE_ANGLES; plus, with `moving = 1`, a
+light that moves along a curving path for `stop_after` seconds and then stops):
+    d0, d_end = horizontal distance from the centre of mass to the light's final place
+                at measurement start and at the end; catch = one body length
+    score    = clip((d0 - max(d_end, catch) - max(0, twins' gain)) / (d0 - catch), 0, 1)
+What cannot be cheated: the slack and statue twins (esp.tasks.twins) of each scenario
+are scored the same way and subtracted, so toppling towards the light or rotating as
+it falls earns nothing; a creature that does nothing scores 0 in every formula.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from esp.sim.world import Light, Scene
+from esp.tasks.registry import Scenario, Task, register_task
+from esp.tasks.turning import heading_angles
+
+TO_ANGLES = (45.0, 135.0, -135.0, -45.0)
+FROM_ANGLES = (0.0, 10.0, -10.0, 20.0, -20.0, 35.0, -35.0, 55.0, -55.0, 90.0, -90.0,
+               135.0, -135.0)
+MOVE_ANGLES = (0.0, 72.0, -72.0, 144.0, -144.0)
+
+
+# -- geometry ----------------------------------------------------------------------------
+def locomotion_angle(genome) -> float:
+    """Angle (rad) of the locomotion direction from the root's x axis."""
+    d = getattr(genome, "locomotion_direction", None)
+    return 0.0 if d is None else math.atan2(float(d[1]), float(d[0]))
+
+
+def start_heading(plan) -> float:
+    """World heading (rad) of the root x axis in the expressed (built) pose."""
+    rot = np.asarray(plan.segments[0].rotation_matrix)
+    return math.atan2(float(rot[1, 0]), float(rot[0, 0]))
+
+
+def _turn(p, angle: float, about=(0.0, 0.0)):
+    c, s = math.cos(angle), math.sin(angle)
+    x, y = float(p[0]) - about[0], float(p[1]) - about[1]
+    return (about[0] + c * x - s * y, about[1] + s * x + c * y, *tuple(p[2:]))
+
+
+def turn_scene(scene: Scene, angle: float) -> Scene:
+    """The scene turned by `angle` (rad) about the vertical through the origin."""
+    lights = tuple(dataclasses.replace(lt, position=_turn(lt.position, angle))
+                   for lt in scene.lights)
+    targets = tuple(dataclasses.replace(t, position=_turn(t.position, angle))
+                    for t in scene.targets)
+    return dataclasses.replace(scene, lights=lights, targets=targets)
+
+
+def face_locomotion(scenarios: Sequence[Scenario], genome, plan) -> list[Scenario]:
+    """Scenarios turned so relative angles count from the locomotion direction; each
+    scenario's info gains `locomotion` (rad, from the root x axis)."""
+    loc = locomotion_angle(genome)
+    angle = start_heading(plan) + loc
+    out = []
+    for sc in scenarios:
+        paths = tuple(None if p is None else tuple((t, _turn(q, angle)) for t, q in p)
+                      for p in sc.light_paths)
+        out.append(dataclasses.replace(sc, scene=turn_scene(sc.scene, angle),
+                                       light_paths=paths,
+                                       info={**sc.info, "locomotion": loc}))
+    return out
+
+
+def polar(angle_deg: float, distance: float, height: float | None = None):
+    a = math.radians(angle_deg)
+    xy = (distance * math.cos(a), distance * math.sin(a))
+    return xy if height is None else (*xy, height)
+
+
+def measured(result, settle: float) -> int:
+    """Index of the first frame at or after `settle` seconds."""
+    times = np.asarray(result.times)
+    return min(int(np.searchsorted(times, settle - 1e-9)), max(len(times) - 1, 0))
+
+
+def wrap(a):
+    return (np.asarray(a) + math.pi) % (2 * math.pi) - math.pi
+
+
+def source_xy(result, scenario: Scenario, start: int) -> np.ndarray:
+    """[F', 2] the light's (or target's) position per measured frame."""
+    if scenario.scene.targets:
+        pos = np.asarray(scenario.scene.targets[0].position, np.float64)
+        return np.repeat(pos[None, :], len(result.times) - start, axis=0)
+    return np.asarray(result.light_positions)[start:, 0, :2]
+
+
+def heading_errors(result, scenario: Scenario, away: bool = False) -> np.ndarray:
+    """e(t) per measured frame: wrapped angle from the locomotion heading to the light
+    (or, `away`, to the direction straight away from it)."""
+    start = measured(result, scenario.settle)
+    heading = heading_angles(np.asarray(result.root_quat)[start:], 0)
+    heading = heading + scenario.info.get("locomotion", 0.0)
+    rel = source_xy(result, scenario, start) - np.asarray(result.com)[start:, :2]
+    bearing = np.arctan2(rel[:, 1], rel[:, 0]) + (math.pi if away else 0.0)
+    return wrap(bearing - heading)
+
+
+def aim_score(errors: np.ndarray) -> float:
+    """mean_t clip((|e0| - |e(t)|) / |e0|, -1, 1); 0 for no frames or e0 = 0."""
+    if len(errors) < 2 or abs(errors[0]) < 1e-9:
+        return 0.0
+    e0 = abs(float(errors[0]))
+    return float(np.mean(np.clip((e0 - np.abs(errors)) / e0, -1.0, 1.0)))
+
+
+def wrong_turn(result, scenario: Scenario, errors: np.ndarray, early: float) -> float:
+    """Largest heading change (rad) against the needed turn in the first `early` s."""
+    if len(errors) < 2 or abs(abs(float(errors[0])) - math.pi) < 1e-6:
+        return 0.0  # straight behind (or ahead, turning away): either way is right
+    start = measured(result, scenario.settle)
+    times = np.asarray(result.times)[start:]
+    psi = heading_angles(np.asarray(result.root_quat)[start:], 0)
+    need = math.copysign(1.0, float(errors[0]))
+    window = times <= times[0] + early
+    return float(max(0.0, np.max(-need * (psi[window] - psi[0]))))
+
+
+def seconds_to_aim(errors: np.ndarray, times: np.ndarray, limit_deg: float = 30.0):
+    """Seconds from measurement start until |e| < limit, or None if never."""
+    hit = np.flatnonzero(np.abs(errors) < math.radians(limit_deg))
+    return None if not len(hit) else float(times[hit[0]] - times[0])
+
+
+# -- TURN TO LIGHT / TURN FROM LIGHT -----------------------------------------------------
+@dataclass(frozen=True, kw_only=True)
+class TurnLightParams:
+    """duration, settle: measured seconds, seconds before measurement. distance: m from
+    the start to the light; height: the light's height, m. early: seconds in which a
+    wrong-way turn is penalised, wrong_weight: its weight per quarter turn (TURN FROM
+    LIGHT only)."""
+
+    duration: float = 10.0
+    settle: float = 1.0
+    distance: float = 3.0
+    height: float = 0.1
+    early: float = 2.0
+    wrong_weight: float = 1.0
+
+
+def light_scenarios(params, angles: Sequence[float], distance: float | None = None,
+                    prefix: str = "light") -> list[Scenario]:
+    """One scenario per relative angle (degrees) with a fixed light."""
+    d = params.distance if distance is None else distance
+    return [Scenario(name=f"{prefix} {a:+g} deg {d:g} m",
+                     scene=Scene(lights=(Light(position=polar(a, d, params.height)),)),
+                     duration=params.duration, settle=params.settle,
+                     info={"angle": a, "distance": d}) for a in angles]
+
+
+class _Orient(Task):
+    Params = TurnLightParams
+    twins = ("slack", "statue")
+    away = False
+    angles: tuple[float, ...] = ()
+
+    def scenarios(self, params, rng: np.random.Generator):
+        return light_scenarios(params, self.angles)
+
+    def adapt(self, params, scenarios, genome, plan):
+        return face_locomotion(scenarios, genome, plan)
+
+    def _raw(self, params, scenario, result) -> tuple[float, float, np.ndarray]:
+        errors = heading_errors(result, scenario, self.away)
+        wrong = wrong_turn(result, scenario, errors, params.early) if self.away else 0.0
+        return aim_score(errors), wrong, errors
+
+    def score(self, params, scenario, result, built, twins=None):
+        aim, wrong, errors = self._raw(params, scenario, result)
+        passive = max((self._raw(params, scenario, t)[0] for t in (twins or {}).values()),
+                      default=0.0)
+        penalty = params.wrong_weight * wrong / (math.pi / 2) if self.away else 0.0
+        fitness = float(np.clip(aim - max(0.0, passive) - penalty, 0.0, 1.0))
+        times = np.asarray(result.times)[measured(result, scenario.settle):]
+        return fitness, {"aim": aim, "passive_aim": passive, "wrong_turn": wrong,
+                         "initial_error_deg": math.degrees(abs(float(errors[0]))),
+                         "final_error_deg": math.degrees(abs(float(errors[-1]))),
+                         "seconds_to_aim": seconds_to_aim(errors, times)}
+
+
+@register_task
+class TurnToLight(_Orient):
+    """Keep the locomotion direction pointed at a light (section 4.4)."""
+
+    name = "turn_to_light"
+    angles = TO_ANGLES
+
+
+@register_task
+class TurnFromLight(_Orient):
+    """Keep the locomotion direction pointed away from a light (section 4.8)."""
+
+    name = "turn_from_light"
+    away = True
+    angles = FROM_ANGLES
+
+
+# -- MOVE TO LIGHT -----------------------------------------------------------------------
+@dataclass(frozen=True, kw_only=True)
+class MoveLightParams:
+    """duration, settle: s. distance: m from the start to the light; height: m.
+    moving: 1 adds the moving-light scenario (0 leaves it out); stop_after: seconds of
+    measured time the moving light travels before it stops; sweep: degrees its path
+    curves round the start point."""
+
+    duration: float = 12.0
+    settle: float = 1.0
+    distance: float = 2.5
+    height: float = 0.1
+    moving: float = 1.0
+    stop_after: float = 6.0
+    sweep: float = 90.0
+
+
+def moving_light(params, start_angle: float = 0.0, sweep: float | None = None,
+                 distance: float | None = None, name: str = "moving light") -> Scenario:
+    """A light starting `distance` away at `start_angle` that curves `sweep` degrees
+    round the start while closing to 70% of the distance, then stops."""
+    d = params.distance if distance is None else distance
+    sweep = params.sweep if sweep is None else sweep
+    t0, t1 = params.settle, params.settle + params.stop_after
+    path = tuple((t0 + (t1 - t0) * k / 8,
+                  polar(start_angle + sweep * k / 8, d * (1.0 - 0.3 * k / 8), params.height))
+                 for k in range(9))
+    return Scenario(name=f"{name} {start_angle:+g}{sweep:+g} deg", duration=params.duration,
+                    scene=Scene(lights=(Light(position=path[0][1]),)),
+                    settle=params.settle, light_paths=(path,),
+                    info={"angle": start_angle, "distance": d, "moving": 1.0})
+
+
+def approach(result, scenario: Scenario) -> tuple[float, float, float]:
+    """(d0, d_end, d_min): horizontal distance, m, from the centre of mass to the light's
+    (or target's) final position at measurement start, at the end, and the closest."""
+    start = measured(result, scenario.settle)
+    goal = source_xy(result, scenario, start)[-1]
+    com = np.asarray(result.com)[start:, :2]
+    dist = np.hypot(*(com - goal).T)
+    return float(dist[0]), float(dist[-1]), float(dist.min())
+
+
+def move_fitness(d0: float, d_end: float, passive_gain: float, catch: float) -> float:
+    """clip((d0 - max(d_end, catch) - max(0, passive_gain)) / (d0 - catch), 0, 1)."""
+    if d0 <= catch:
+        return 0.0
+    gain = d0 - max(d_end, catch) - max(0.0, passive_gain)
+    return float(np.clip(gain / (d0 - catch), 0.0, 1.0))
+
+
+@register_task
+class MoveToLight(Task):
+    """Navigate to a light, and catch a light that moves along a curve (section 4.5)."""
+
+    name = "move_to_light"
+    Params = MoveLightParams
+    twins = ("slack", "statue")
+
+    def scenarios(self, params, rng: np.random.Generator):
+        out = light_scenarios(params, MOVE_ANGLES)
+        if params.moving:
+            out.append(moving_light(params))
+        return out
+
+    def adapt(self, params, scenarios, genome, plan):
+        return face_locomotion(scenarios, genome, plan)
+
+    def score(self, params, scenario, result, built, twins=None):
+        length = max(float(built.plan.body_length), 1e-6)
+        d0, d_end, d_min = approach(result, scenario)
+        passive = max((approach(t, scenario)[0] - approach(t, scenario)[1]
+                       for t in (twins or {}).values()), default=0.0)
+        fitness = move_fitness(d0, d_end, passive, length)
+        return fitness, {"start_distance": d0, "final_distance": d_end,
+                         "closest_body_lengths": d_min / length,
+                         "final_body_lengths": d_end / length, "passive_gain": passive}
+
