@@ -1,0 +1,82 @@
+"""ATTACK, RETREAT and FIGHT OR FLIGHT (sections 4.7, 4.9, 4.10): formulas by hand, the
+dark-scene penalty, destruction by the dangerous stack, and one model per scene layout."""
+
+from __future__ import annotations
+
+import creatures
+import pytest
+
+from esp.tasks.evaluate import EvalRequest, evaluate_genome
+from esp.tasks.fight import (
+    ATTACK_ANGLES,
+    FIGHT_ANGLES,
+    FightParams,
+    attack_fitness,
+    fight_fitness,
+    retreat_fitness,
+    target_scenario,
+)
+from esp.tasks.registry import get_task
+
+
+def test_attack_fitness_by_hand():
+    assert attack_fitness(0.0, 2.0) == 1.0
+    assert attack_fitness(0.5, 2.0) == pytest.approx(0.75)
+    assert attack_fitness(2.5, 2.0) == 0.0
+    assert attack_fitness(None, 2.0) == 0.0  # no impact at all
+
+
+def test_an_impact_in_the_dark_costs_the_penalty():
+    task = get_task("attack")
+    params = FightParams(dark_penalty=0.5)
+    assert task.combine(params, [1.0, 0.5, 0.0, 0.5, 0.0]) == pytest.approx(0.5)
+    assert task.combine(params, [1.0, 0.5, 0.0, 0.5, -0.5]) == pytest.approx(0.0)
+    assert task.combine(params, [1.0, 1.0, 1.0, 1.0, -0.5]) == pytest.approx(0.5)
+    assert len(task.scenarios(params, None)) == len(ATTACK_ANGLES) + 1
+
+
+def test_retreat_fitness_by_hand():
+    p = FightParams(full_gain=2.0, wrong_weight=1.0)
+    assert retreat_fitness(1.0, 0.0, 0.0, 0.0, 0.5, p) == 1.0
+    assert retreat_fitness(0.5, 0.0, 0.0, 0.0, 0.5, p) == pytest.approx(0.5)
+    assert retreat_fitness(0.5, 0.25, 0.0, 0.0, 0.5, p) == pytest.approx(0.25)
+    assert retreat_fitness(0.5, 0.0, 0.1, 0.0, 0.5, p) == pytest.approx(0.3)  # came closer
+    assert retreat_fitness(1.0, 0.0, 0.0, 3.14159265 / 4, 0.5, p) == pytest.approx(0.5)
+
+
+def test_fight_or_flight_weights_the_worse_score_2n_times():
+    # n = 2: f+ = 1, f- = 0 -> 1/5; both right everywhere -> 1
+    assert fight_fitness([1.0, 0.0, 0.0, 1.0]) == pytest.approx(1 / 5)
+    assert fight_fitness([1.0, 1.0, 1.0, 1.0]) == pytest.approx(1.0)
+    # one perfect worse-score beats perfect better-scores everywhere (section 4.10)
+    n = len(FIGHT_ANGLES)
+    one_min = [1.0, 1.0] + [0.0, 0.0] * (n - 1)
+    all_max = [1.0, 0.0] * n
+    assert fight_fitness(one_min) > fight_fitness(all_max)
+    assert fight_fitness([0.6, 0.2, 0.4, 0.8]) == pytest.approx((0.7 + 4 * 0.3) / 5)
+
+
+def test_touching_the_stack_scores_nothing_in_retreat():
+    params = {"duration": 1.0}
+    near = target_scenario(FightParams(duration=1.0), "stack", 0.0, distance=0.25)
+    ev = evaluate_genome(creatures.rigid_box(), EvalRequest(task="retreat", params=params),
+                         scenarios=[near])
+    (figures,) = ev.details["scenarios"]
+    assert ev.failure is None and figures["destroyed"] is True and figures["score"] == 0.0
+
+
+def test_fight_or_flight_runs_disc_and_stack_scenes_on_their_own_models():
+    ev = evaluate_genome(creatures.paddler(), EvalRequest(task="fight_or_flight",
+                                                          params={"duration": 0.5}))
+    names = [s["scenario"] for s in ev.details["scenarios"]]
+    assert ev.failure is None
+    assert [n.split()[0] for n in names] == ["disc", "stack"] * len(FIGHT_ANGLES)
+
+
+def test_striking_on_the_spot_earns_nothing_and_is_penalised_in_the_dark():
+    ev = evaluate_genome(creatures.paddler(), EvalRequest(
+        task="attack", params={"duration": 2.0, "impact_ratio": 1.2}))
+    lit, dark = ev.details["scenarios"][:-1], ev.details["scenarios"][-1]
+    assert all(s["impact"] for s in lit) and dark["impact"] is True
+    assert all(s["impact_distance"] > 0.9 * s["start_distance"] for s in lit)
+    assert dark["score"] == -0.5 and ev.fitness == 0.0

@@ -1,0 +1,109 @@
+"""TURN TO LIGHT, MOVE TO LIGHT, TURN FROM LIGHT (sections 4.4, 4.5, 4.8) and STRIKE
+(4.6): formulas by hand, scenes placed from the locomotion direction, and the
+hand-designed light seeker (zoo/light_seeker.json) scored for what it really does."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import creatures
+import numpy as np
+import pytest
+
+from esp.body.express import express
+from esp.genome.codec import load_genome
+from esp.method.control import evaluate_driven
+from esp.tasks.evaluate import EvalRequest, evaluate_genome
+from esp.tasks.light import (
+    FROM_ANGLES,
+    MOVE_ANGLES,
+    TO_ANGLES,
+    TurnLightParams,
+    aim_score,
+    face_locomotion,
+    light_scenarios,
+    move_fitness,
+    start_heading,
+)
+from esp.tasks.strike import strike_fitness
+
+SEEKER = load_genome(Path(__file__).parents[2] / "zoo" / "light_seeker.json")
+
+
+def test_scenario_counts_are_the_papers():
+    assert len(TO_ANGLES) == 4 and len(MOVE_ANGLES) == 5 and len(FROM_ANGLES) == 13
+    # TURN FROM LIGHT: denser near the front
+    near = [a for a in FROM_ANGLES if abs(a) <= 35]
+    assert len(near) == 7
+
+
+def test_aim_score_by_hand():
+    assert aim_score(np.array([1.0, 0.5, 0.0, 0.0])) == pytest.approx((0 + 0.5 + 1 + 1) / 4)
+    assert aim_score(np.array([1.0, 1.0, 1.0])) == 0.0  # never turned
+    assert aim_score(np.array([-1.0, -2.0, -3.0])) == pytest.approx((0 - 1 - 1) / 3)
+
+
+def test_move_fitness_by_hand():
+    assert move_fitness(3.0, 1.0, 0.0, 0.5) == pytest.approx(2.0 / 2.5)
+    assert move_fitness(3.0, 0.2, 0.0, 0.5) == 1.0  # within one body length: caught
+    assert move_fitness(3.0, 1.0, 1.0, 0.5) == pytest.approx(1.0 / 2.5)  # twin's gain off
+    assert move_fitness(3.0, 3.5, 0.0, 0.5) == 0.0
+
+
+def test_strike_fitness_by_hand():
+    assert strike_fitness(5.0, 1.0, 4.0) == 1.0
+    assert strike_fitness(3.0, 1.0, 4.0) == pytest.approx(0.5)
+    assert strike_fitness(3.0, 2.0, 4.0) == pytest.approx(0.25)  # the twin's fall is off
+    assert strike_fitness(0.9, 0.0, 4.0) == 0.0  # standing still
+
+
+def test_lights_are_placed_from_the_locomotion_direction():
+    params = TurnLightParams(distance=2.0)
+    genome = dataclasses.replace(SEEKER, locomotion_direction=(0.0, 1.0))
+    plan = express(genome)
+    (sc,) = face_locomotion(light_scenarios(params, [0.0]), genome, plan)
+    x, y, _ = sc.scene.lights[0].position
+    # straight ahead along the root's +y, i.e. 90 degrees from its x heading
+    assert math.atan2(y, x) == pytest.approx(start_heading(plan) + math.pi / 2)
+    assert math.hypot(x, y) == pytest.approx(2.0)
+    assert sc.info["locomotion"] == pytest.approx(math.pi / 2)
+
+
+def test_the_light_seeker_turns_to_the_light_only_when_its_skill_is_on():
+    request = EvalRequest(task="turn_to_light", params={"duration": 4.0, "distance": 2.0})
+    on = evaluate_driven(SEEKER, request, {"seek_light": 1.0})
+    off = evaluate_driven(SEEKER, request, {"seek_light": 0.0})
+    assert on.failure is None and off.failure is None
+    assert off.fitness == 0.0
+    assert on.fitness > 0.02
+    by = {s["scenario"]: s for s in on.details["scenarios"]}
+    assert by["light +45 deg 2 m"]["final_error_deg"] < by["light +45 deg 2 m"][
+        "initial_error_deg"]
+
+
+def test_turning_towards_the_light_is_the_wrong_way_for_turn_from_light():
+    request = EvalRequest(task="turn_from_light", params={"duration": 3.0, "distance": 2.0})
+    ev = evaluate_genome(SEEKER, request)
+    by = {s["scenario"]: s for s in ev.details["scenarios"]}
+    side = by["light +55 deg 2 m"]
+    assert side["wrong_turn"] > 0.0 and side["score"] == 0.0
+
+
+def test_a_flapping_paddle_strikes_the_ground_but_a_toppling_pole_does_not():
+    flap = evaluate_genome(creatures.paddler(), EvalRequest(task="strike",
+                                                            params={"duration": 2.0}))
+    assert flap.fitness > 0.05
+    fall = evaluate_genome(creatures.tall_pole(), EvalRequest(
+        task="strike", params={"duration": 2.0, "settle": 0.0}))
+    figures = fall.details["scenarios"][0]
+    assert figures["peak_body_weights"] > 2.0  # a hard landing, but the twins land as hard
+    assert fall.fitness == 0.0
+
+
+def test_move_to_light_includes_a_light_that_moves_and_stops():
+    ev = evaluate_genome(SEEKER, EvalRequest(task="move_to_light",
+                                             params={"duration": 2.0, "stop_after": 1.0}))
+    names = [s["scenario"] for s in ev.details["scenarios"]]
+    assert len(names) == 6 and names[-1].startswith("moving light")
