@@ -118,3 +118,52 @@ def test_a_damaged_run_database_is_one_clear_line_and_is_left_as_it_was(tmp_path
         assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
         assert "run.db" in proc.stderr
     assert db.read_bytes() == damaged
+
+
+SCENE_CASES = {
+    "truncated json": ("scene.json", '{"schema": 1, "lights": [', "JSON"),
+    "wrong type": ("scene.toml", 'schema = 1\n[start]\nyaw = "north"\n', "start.yaw"),
+    "nan": ("scene.toml", "schema = 1\nduration = nan\n", "duration"),
+    "unknown version": ("scene.json", '{"schema": 7}', "schema"),
+    "unknown key": ("scene.toml", "schema = 1\ngravity = 3\n", "gravity"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(SCENE_CASES))
+def test_a_broken_scene_file_is_one_clear_line_and_writes_nothing(tmp_path, case):
+    name, text, words = SCENE_CASES[case]
+    genome = tmp_path / "creature.json"
+    genome.write_text(json.dumps(valid_doc()))
+    scene = tmp_path / name
+    scene.write_text(text)
+    proc = esp("trace", genome, "--scene", scene, "--out", tmp_path / "trace.json")
+    assert proc.returncode == 2, (case, proc.stderr)
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert str(scene) in lines[0] and words.lower() in lines[0].lower(), lines[0]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["creature.json", name])
+
+
+SYLLABUS_CASES = {
+    "truncated": ('name = "x"\n[[skill]\n', "TOML"),
+    "unknown task": ('name = "x"\n[[skill]]\nname = "A"\ntask = "juggle"\n', "juggle"),
+    "uses a later skill": ('name = "x"\n[[skill]]\nname = "A"\ntask = "forward"\n'
+                           'uses = ["B"]\n[[skill]]\nname = "B"\ntask = "left_turn"\n', "B"),
+    "bad number": ('name = "x"\n[[skill]]\nname = "A"\ntask = "forward"\n'
+                   'evolution = { population = -3 }\n', "population"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(SYLLABUS_CASES))
+def test_a_broken_syllabus_file_is_one_clear_line_and_starts_nothing(tmp_path, case):
+    text, words = SYLLABUS_CASES[case]
+    syllabus = tmp_path / "course.toml"
+    syllabus.write_text(text)
+    for args in (["syllabus", "show", syllabus],
+                 ["evolve", "--syllabus", syllabus, "--out", tmp_path / "run"]):
+        proc = esp(*args, cwd=tmp_path)
+        assert proc.returncode == 2, (case, proc.stderr)
+        lines = proc.stderr.strip().splitlines()
+        assert len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr
+        assert str(syllabus) in lines[0] and words.lower() in lines[0].lower(), lines[0]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["course.toml"]

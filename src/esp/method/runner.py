@@ -36,7 +36,7 @@ from esp.genome.mutate import Permissions
 from esp.method.control import evaluate_driven, measure_locomotion_direction
 from esp.method.encapsulate import encapsulate
 from esp.method.syllabus import SkillSpec, Syllabus, syllabus_from_dict, syllabus_to_dict
-from esp.store.db import RunStore
+from esp.store.db import RunStore, kill_point
 from esp.tasks.evaluate import EvalRequest, evaluate
 from esp.tasks.registry import load_plugins
 
@@ -177,6 +177,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             store.set_champion(stage_id, "picked", gen, best.index, best.genome, best.fitness)
             picked = store.champion(stage_id, "picked")
         generation, row = picked
+        kill_point("method.picked")
         enc = encapsulate(genome_from_dict(row.genome, "<run>"), skill.name,
                           syllabus.pandemonium)
         request = EvalRequest(task=settings.task, params=settings.params_at(generation),
@@ -187,11 +188,13 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             if direction is not None:
                 enc = replace(enc, locomotion_direction=direction)
         after = evaluate_driven(enc, request, {skill.name: 1.0})
+        kill_point("method.encapsulated")
         doc = json.loads(json.dumps(genome_to_dict(enc), sort_keys=True))
         store.set_champion(stage_id, "encapsulated", generation, row.index, doc,
                            after.fitness)
         seed_doc = doc
         summary.append({"skill": skill.name, "fitness": after.fitness})
+        kill_point("method.between_stages")
     final = store.folder / "final.json"
     save_genome(genome_from_dict(seed_doc, str(final)), final)
     return Outcome(status="finished", final=final, stages=tuple(summary))
