@@ -31,6 +31,21 @@ def _drive(text: str) -> tuple[str, float]:
     return name, v
 
 
+def _skill_task(text: str) -> tuple[str, str]:
+    name, sep, task = text.rpartition("=")
+    if not sep or not name or not task:
+        raise argparse.ArgumentTypeError(f"expected NAME=TASK, got {text!r}")
+    return name, task
+
+
+def _param_value(text: str) -> tuple[str, float]:
+    key, sep, value = text.partition("=")
+    try:
+        return key, float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected KEY=NUMBER, got {text!r}") from None
+
+
 def add_commands(sub, handlers: dict[str, Any]) -> None:
     p = sub.choices["evolve"]
     p.add_argument("--syllabus", help="run a syllabus: a built-in name (paper, the default "
@@ -60,6 +75,17 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
     s.add_argument("file", help="built-in name or TOML file")
     s.add_argument("--svg", type=Path, help="SVG output (default: <name>.svg)")
     s.add_argument("--plugin", action="append", default=[], metavar="MODULE")
+
+    p = sub.add_parser("assess", help="test each learned skill on held-out scenarios")
+    p.add_argument("target", type=Path, help="a genome file or a finished syllabus run")
+    p.add_argument("--json", type=Path, help="also write the report as JSON")
+    p.add_argument("--seed", type=int, default=1, help="assessment seed (angle jitter)")
+    p.add_argument("--skill", type=_skill_task, action="append", default=[],
+                   metavar="NAME=TASK", help="assess skill NAME with TASK (repeatable)")
+    p.add_argument("--param", dest="params", type=_param_value, action="append", default=[],
+                   metavar="KEY=VALUE", help="task parameter for every skill, e.g. duration")
+    p.add_argument("--plugin", action="append", default=[], metavar="MODULE")
+    handlers["assess"] = cmd_assess
 
     core_evolve, core_resume, core_trace = (handlers["evolve"], handlers["resume"],
                                             handlers["trace"])
@@ -246,4 +272,42 @@ def cmd_trace(args: argparse.Namespace, core) -> int:
     failure = doc["summary"]["failure"]
     held = ", ".join(f"{k}={v:g}" for k, v in drive.items()) or "no skill held"
     print(f"trace ({held}) written to {args.out}" + (f" (failed: {failure})" if failure else ""))
+    return 0
+
+
+# -- assess ----------------------------------------------------------------------------------
+def cmd_assess(args: argparse.Namespace) -> int:
+    import json
+
+    from esp.genome.codec import load_genome
+    from esp.method.assess import assess, paper_tasks, table, with_task
+    from esp.tasks.registry import load_plugins
+
+    load_plugins(args.plugin)
+    if args.target.is_dir():
+        from esp.method.runner import KIND, plan_from_dict
+        from esp.store.db import RunStore
+
+        with RunStore.open(args.target, write=False) as store:
+            if store.kind() != KIND:
+                raise RunError(f"{args.target}: not a syllabus run")
+            plan = plan_from_dict(store.settings(), str(args.target / "run.db"))
+        final = args.target / "final.json"
+        if not final.exists():
+            raise InputError(str(args.target), "final.json", "the run has not finished its "
+                             "syllabus yet (esp resume it first)")
+        genome = load_genome(final)
+        known = {k.name: (k.task, dict(k.params)) for k in plan.syllabus.skills}
+    else:
+        genome = load_genome(args.target)
+        known = paper_tasks()
+    known = with_task(known, dict(args.skill))
+    report = assess(genome, known, seed=args.seed, overrides=dict(args.params))
+    report["target"] = str(args.target)
+    print(table(report))
+    if args.json:
+        tmp = args.json.with_name(args.json.name + ".tmp")
+        tmp.write_text(json.dumps(report, indent=1, allow_nan=False))
+        tmp.replace(args.json)
+        print(f"report written to {args.json}")
     return 0

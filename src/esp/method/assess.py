@@ -1,0 +1,212 @@
+"""Held-out assessment of a creature's learned skills (paper section 4: each skill of the
+syllabus, tested as the paper's demonstrations do, by switching it on as a unit).
+
+Every learned skill is run with its sigma node held at 1 (the top skill's sigma drives
+the whole brain above it) on scenarios that training never used: light headings and
+distances between and beyond the training ones, angles jittered by the assessment seed,
+floors of other friction, moving lights on other curves, and both target kinds at every
+direction. Each scenario is scored by the skill's own task, twins included, and judged
+by a success criterion a person watching would agree with (CRITERIA; docs/assess.md).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from esp.errors import InputError
+from esp.genome.types import Genome
+from esp.method.control import evaluate_driven
+from esp.sim.world import Scene
+from esp.tasks.evaluate import EvalRequest
+from esp.tasks.fight import dark_scenario, target_scenario
+from esp.tasks.light import light_scenarios, moving_light
+from esp.tasks.registry import Scenario, get_task
+
+
+@dataclass(frozen=True, kw_only=True)
+class Criterion:
+    """text: the criterion in words; test: scenario figures -> success."""
+
+    text: str
+    test: object
+
+
+def _reached(info, key, limit):
+    value = info.get(key)
+    return value is not None and value <= limit
+
+
+CRITERIA: dict[str, Criterion] = {
+    "forward": Criterion(text="travels at least 1 body length per second",
+                         test=lambda i: i["body_lengths_per_second"] >= 1.0),
+    "left_turn": Criterion(
+        text="turns at least a quarter turn counter-clockwise while staying within one "
+             "body length", test=lambda i: i["rotation"] >= math.pi / 2
+        and i["drift_body_lengths"] <= 1.0),
+    "right_turn": Criterion(
+        text="turns at least a quarter turn clockwise while staying within one body length",
+        test=lambda i: i["rotation"] >= math.pi / 2 and i["drift_body_lengths"] <= 1.0),
+    "turn_to_light": Criterion(text="heading error under 30 degrees within 5 s",
+                               test=lambda i: _reached(i, "seconds_to_aim", 5.0)),
+    "turn_from_light": Criterion(
+        text="heading error from straight away under 30 degrees within 5 s",
+        test=lambda i: _reached(i, "seconds_to_aim", 5.0)),
+    "move_to_light": Criterion(text="comes within one body length of the light",
+                               test=lambda i: i["closest_body_lengths"] <= 1.0),
+    "strike": Criterion(
+        text="a ground impact of at least 3 body weights, 1 more than its twins produce",
+        test=lambda i: i["peak_body_weights"] >= 3.0
+        and i["peak_body_weights"] >= i["passive_body_weights"] + 1.0),
+    "attack": Criterion(
+        text="first strong impact within one body length of the target; none in the dark",
+        test=lambda i: (not i["impact"]) if i.get("dark")
+        else _reached(i, "impact_body_lengths", 1.0)),
+    "retreat": Criterion(text="ends at least 3 body lengths further away, never touched",
+                         test=lambda i: i["final_gain_body_lengths"] >= 3.0
+                         and not i["destroyed"]),
+    "fight_or_flight": Criterion(
+        text="at each direction: attacks the vulnerable disc (first strong impact within "
+             "one body length) and never touches the dangerous stack",
+        test=lambda i: (not i["destroyed"]) if i.get("final_gain_body_lengths") is not None
+        else _reached(i, "impact_body_lengths", 1.0)),
+}
+
+# Skill names of the built-in syllabi and the task each one learned.
+PAPER_TASKS = {
+    "FORWARD LOCOMOTION": "forward", "LEFT TURN": "left_turn", "RIGHT TURN": "right_turn",
+    "TURN TO LIGHT": "turn_to_light", "MOVE TO LIGHT": "move_to_light", "STRIKE": "strike",
+    "ATTACK": "attack", "TURN FROM LIGHT": "turn_from_light", "RETREAT": "retreat",
+    "FIGHT OR FLIGHT": "fight_or_flight",
+}
+
+
+def _jitter(rng: np.random.Generator, angles, spread: float = 5.0) -> list[float]:
+    return [round(float(a + rng.uniform(-spread, spread)), 1) for a in angles]
+
+
+def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
+    """Scenarios of `task` that its training never ran (docs/assess.md lists them)."""
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 0xA55E55]))
+    sc: list[Scenario] = []
+    if task in ("forward", "left_turn", "right_turn", "strike"):
+        for friction in (0.7, 1.4):
+            sc.append(Scenario(name=f"floor friction {friction:g}",
+                               scene=Scene(floor_friction=friction),
+                               duration=params.duration, settle=params.settle))
+    elif task in ("turn_to_light", "turn_from_light"):
+        angles = (20.0, -20.0, 90.0, -90.0, 165.0, -165.0) if task == "turn_to_light" else (
+            5.0, -5.0, 45.0, -45.0, 110.0, -110.0, 180.0)
+        for d in (params.distance * 0.5, params.distance * 1.5):
+            sc += light_scenarios(params, _jitter(rng, angles), distance=d, prefix="held-out")
+    elif task == "move_to_light":
+        for d in (params.distance * 0.6, params.distance * 1.4):
+            sc += light_scenarios(params, _jitter(rng, (36.0, -36.0, 108.0, -108.0, 180.0)),
+                                  distance=d, prefix="held-out")
+        sc.append(moving_light(params, start_angle=-30.0, sweep=-100.0))
+        sc.append(moving_light(params, start_angle=40.0, sweep=130.0, distance=1.2
+                               * params.distance))
+    elif task in ("attack", "retreat", "fight_or_flight"):
+        angles = {"attack": (45.0, -45.0, 135.0, -135.0),
+                  "retreat": (10.0, -10.0, 35.0, -35.0, 90.0, -90.0, 180.0),
+                  "fight_or_flight": (45.0, -45.0, 135.0, -135.0)}[task]
+        kinds = {"attack": ("disc",), "retreat": ("stack",),
+                 "fight_or_flight": ("disc", "stack")}[task]
+        for d in (params.distance * 0.6, params.distance * 1.4):
+            for a in _jitter(rng, angles):
+                sc += [target_scenario(params, k, a, distance=d) for k in kinds]
+        if task == "attack":
+            sc.append(dark_scenario(params, name="held-out no light"))
+    else:
+        sc = list(get_task(task).scenarios(params, rng))  # a plugin task: its own, re-seeded
+    return sc
+
+
+def assess_skill(genome: Genome, skill: str, task: str, params: Mapping, seed: int) -> dict:
+    """One skill's held-out table row and its per-scenario results."""
+    spec = get_task(task)
+    parsed = spec.parse_params(dict(params), f"skill {skill!r}: params")
+    scenarios = heldout_scenarios(task, parsed, seed)
+    request = EvalRequest(task=task, params=dict(params), seed=seed)
+    ev = evaluate_driven(genome, request, {skill: 1.0}, scenarios=scenarios)
+    criterion = CRITERIA.get(task)
+    rows = []
+    for figures in ev.details.get("scenarios", []):
+        ok = bool(criterion.test(figures)) if criterion and not ev.failure else False
+        rows.append({"scenario": figures["scenario"], "score": figures["score"],
+                     "success": ok})
+    if task == "fight_or_flight":
+        # success is per direction: the disc run and the stack run both right
+        pairs = [rows[k:k + 2] for k in range(0, len(rows), 2)]
+        trials = [all(r["success"] for r in p) for p in pairs]
+    else:
+        trials = [r["success"] for r in rows]
+    n = len(trials) if not ev.failure else len(scenarios)
+    return {"skill": skill, "task": task, "params": dict(params), "failure": ev.failure,
+            "criterion": criterion.text if criterion else "none (a plugin task)",
+            "trials": n, "successes": int(sum(trials)),
+            "success_rate": (sum(trials) / n) if n else 0.0,
+            "mean_score": float(np.mean([r["score"] for r in rows])) if rows else 0.0,
+            "results": rows}
+
+
+def skill_tasks(genome: Genome, known: Mapping[str, tuple[str, Mapping]]) -> list[tuple]:
+    """(skill, task, params) for each learned skill with a known task, learning order."""
+    return [(k.name, *known[k.name]) for k in genome.skills if k.name in known]
+
+
+def assess(genome: Genome, known: Mapping[str, tuple[str, Mapping]], *, seed: int = 1,
+           overrides: Mapping | None = None) -> dict:
+    """The held-out report of every learned skill: `known` maps skill name -> (task,
+    params); `overrides` are task parameters applied to every skill (e.g. duration)."""
+    if not genome.skills:
+        raise InputError("<genome>", "skills", "the creature has no learned skill to assess")
+    skills = []
+    for name, task, params in skill_tasks(genome, known):
+        merged = {**dict(params), **{k: v for k, v in dict(overrides or {}).items()
+                                     if k in _param_names(task)}}
+        skills.append(assess_skill(genome, name, task, merged, seed))
+    skipped = [k.name for k in genome.skills if k.name not in known]
+    return {"seed": seed, "skills": skills, "not_assessed": skipped}
+
+
+def _param_names(task: str) -> set[str]:
+    import dataclasses
+
+    return {f.name for f in dataclasses.fields(get_task(task).Params)}
+
+
+def table(report: dict) -> str:
+    """The report as text: one line per skill."""
+    lines = [f"{'skill':<20} {'task':<16} {'trials':>6} {'success':>8} {'score':>7}  criterion"]
+    for s in report["skills"]:
+        rate = f"{100 * s['success_rate']:.0f}%"
+        lines.append(f"{s['skill']:<20} {s['task']:<16} {s['trials']:>6} {rate:>8} "
+                     f"{s['mean_score']:>7.3f}  {s['criterion']}"
+                     + (f"  (failed: {s['failure']})" if s["failure"] else ""))
+    for name in report["not_assessed"]:
+        lines.append(f"{name:<20} not assessed: no task is known for this skill "
+                     f"(give --skill '{name}=TASK')")
+    return "\n".join(lines)
+
+
+def with_task(known: Mapping, extra: Mapping[str, str]) -> dict:
+    """`known` plus --skill NAME=TASK entries (task default parameters)."""
+    out = dict(known)
+    for name, task in extra.items():
+        get_task(task, "--skill")
+        out[name] = (task, {})
+    return out
+
+
+def paper_tasks() -> dict:
+    """Skill name -> (task, params) from the built-in paper syllabus."""
+    from esp.method.syllabus import load_syllabus
+
+    syl = load_syllabus("paper")
+    return {k.name: (k.task, dict(k.params)) for k in syl.skills} | {
+        name: (task, {}) for name, task in PAPER_TASKS.items()
+        if name not in {k.name for k in syl.skills}}

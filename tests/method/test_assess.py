@@ -1,0 +1,119 @@
+"""`esp assess` end to end (held-out assessment, docs/assess.md): on a tiny real syllabus
+run and on the hand-designed light seeker, the table and the JSON agree with each other
+and with the criteria; held-out scenarios are not the training ones; bad input exits 2."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from esp.cli import main
+from esp.method.assess import CRITERIA, heldout_scenarios
+from esp.tasks.registry import get_task, task_names
+
+ZOO = Path(__file__).resolve().parents[2] / "zoo"
+TINY_SYLLABUS = """
+name = "tiny"
+pandemonium = []
+[defaults]
+population = 4
+generations = 1
+[[skill]]
+name = "FORWARD LOCOMOTION"
+task = "forward"
+params = { duration = 0.5, settle = 0.2 }
+[[skill]]
+name = "TURN TO LIGHT"
+task = "turn_to_light"
+uses = []
+allow = { photoreceptors = true }
+params = { duration = 0.5, settle = 0.2 }
+"""
+
+
+def check_consistent(report: dict, printed: str) -> None:
+    for s in report["skills"]:
+        assert s["criterion"] == CRITERIA[s["task"]].text
+        assert s["successes"] == sum(r["success"] for r in s["results"]) or \
+            s["task"] == "fight_or_flight"
+        assert s["success_rate"] == pytest.approx(s["successes"] / s["trials"])
+        mean = sum(r["score"] for r in s["results"]) / len(s["results"])
+        assert s["mean_score"] == pytest.approx(mean)
+        assert s["skill"] in printed and f"{100 * s['success_rate']:.0f}%" in printed
+        assert s["criterion"] in printed
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("assess")
+    syllabus = folder / "tiny.toml"
+    syllabus.write_text(TINY_SYLLABUS)
+    out = folder / "run"
+    assert main(["evolve", "--syllabus", str(syllabus), "--out", str(out),
+                 "--workers", "1"]) == 0
+    return out
+
+
+def test_assess_a_finished_run_prints_a_table_and_writes_matching_json(tiny_run, tmp_path,
+                                                                       capsys):
+    capsys.readouterr()
+    out = tmp_path / "report.json"
+    assert main(["assess", str(tiny_run), "--json", str(out)]) == 0
+    printed = capsys.readouterr().out
+    report = json.loads(out.read_text())
+    assert [s["skill"] for s in report["skills"]] == ["FORWARD LOCOMOTION", "TURN TO LIGHT"]
+    assert [s["task"] for s in report["skills"]] == ["forward", "turn_to_light"]
+    assert report["skills"][1]["trials"] == 12  # 6 held-out headings at 2 distances
+    check_consistent(report, printed)
+
+
+def test_assess_the_light_seeker_as_a_move_to_light_skill(tmp_path, capsys):
+    out = tmp_path / "seeker.json"
+    assert main(["assess", str(ZOO / "light_seeker.json"), "--skill",
+                 "seek_light=move_to_light", "--param", "duration=2", "--json",
+                 str(out)]) == 0
+    printed = capsys.readouterr().out
+    report = json.loads(out.read_text())
+    (skill,) = report["skills"]
+    assert skill["task"] == "move_to_light" and skill["failure"] is None
+    assert skill["trials"] == 12 and skill["params"] == {"duration": 2.0}
+    assert any(r["scenario"].startswith("moving light") for r in skill["results"])
+    check_consistent(report, printed)
+
+
+def test_same_seed_same_report_and_another_seed_moves_the_lights(tmp_path):
+    a, b, c = (tmp_path / f"{k}.json" for k in "abc")
+    base = ["assess", str(ZOO / "light_seeker.json"), "--skill", "seek_light=turn_to_light",
+            "--param", "duration=0.5"]
+    assert main([*base, "--json", str(a)]) == 0
+    assert main([*base, "--json", str(b)]) == 0
+    assert main([*base, "--seed", "2", "--json", str(c)]) == 0
+    ra, rb, rc = (json.loads(p.read_text()) for p in (a, b, c))
+    assert ra["skills"] == rb["skills"]
+    names = [r["scenario"] for r in ra["skills"][0]["results"]]
+    assert names != [r["scenario"] for r in rc["skills"][0]["results"]]
+
+
+@pytest.mark.parametrize("task", task_names())
+def test_held_out_scenarios_are_none_of_the_training_ones(task):
+    params = get_task(task).Params()
+    training = {s.name for s in get_task(task).scenarios(params, None)}
+    held = heldout_scenarios(task, params, seed=1)
+    assert held and not training & {s.name for s in held}
+    if task == "fight_or_flight":
+        kinds = [s.scene.targets[0].kind for s in held]
+        assert kinds == ["disc", "stack"] * (len(held) // 2)
+
+
+@pytest.mark.parametrize("argv,words", [
+    (["assess", "NOPE.json"], "NOPE.json"),
+    (["assess", "SEEKER", "--skill", "seek_light=flying"], "unknown task"),
+])
+def test_bad_assess_input_exits_2_and_writes_nothing(tmp_path, capsys, argv, words):
+    out = tmp_path / "r.json"
+    argv = [str(ZOO / "light_seeker.json") if a == "SEEKER" else a for a in argv]
+    assert main([*argv, "--json", str(out)]) == 2
+    assert words in capsys.readouterr().err
+    assert not out.exists()
