@@ -117,3 +117,16 @@ def test_bad_assess_input_exits_2_and_writes_nothing(tmp_path, capsys, argv, wor
     assert main([*argv, "--json", str(out)]) == 2
     assert words in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_evolve_without_a_task_runs_the_paper_syllabus(tmp_path):
+    out = tmp_path / "paper"
+    assert main(["evolve", "--out", str(out), "--population", "3", "--generations", "1",
+                 "--workers", "1", "--param", "duration=0.3", "--param", "settle=0.1"]) == 0
+    final = json.loads((out / "final.json").read_text())
+    assert [k["name"] for k in final["skills"]] == [
+        "FORWARD LOCOMOTION", "LEFT TURN", "RIGHT TURN", "TURN TO LIGHT", "MOVE TO LIGHT",
+        "STRIKE", "ATTACK", "TURN FROM LIGHT", "RETREAT", "FIGHT OR FLIGHT"]
+    assert [list(g) for g in final["pandemonium"]] == [
+        ["LEFT TURN", "RIGHT TURN"], ["TURN TO LIGHT", "TURN FROM LIGHT"],
+        ["ATTACK", "RETREAT"]]
