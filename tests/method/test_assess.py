@@ -119,10 +119,22 @@ def test_bad_assess_input_exits_2_and_writes_nothing(tmp_path, capsys, argv, wor
     assert not out.exists()
 
 
-def test_evolve_without_a_task_runs_the_paper_syllabus(tmp_path):
+@pytest.mark.parametrize("argv,paper", [
+    ([], True), (["--out", "R", "--seed", "3", "--workers", "1"], True),
+    (["--task", "forward"], False), (["--population", "4"], False),
+    (["--param", "duration=1"], False), (["--syllabus", "turns"], False)])
+def test_evolve_with_no_task_or_setting_means_the_paper_syllabus(argv, paper):
+    from esp.cli import build_parser
+    from esp.commands.method import runs_paper
+
+    assert runs_paper(build_parser().parse_args(["evolve", *argv])) is paper
+
+
+def test_the_paper_syllabus_learns_all_ten_skills_in_order(tmp_path):
     out = tmp_path / "paper"
-    assert main(["evolve", "--out", str(out), "--population", "3", "--generations", "1",
-                 "--workers", "1", "--param", "duration=0.3", "--param", "settle=0.1"]) == 0
+    assert main(["evolve", "--syllabus", "paper", "--out", str(out), "--population", "3",
+                 "--generations", "1", "--workers", "1", "--param", "duration=0.3",
+                 "--param", "settle=0.1"]) == 0
     final = json.loads((out / "final.json").read_text())
     assert [k["name"] for k in final["skills"]] == [
         "FORWARD LOCOMOTION", "LEFT TURN", "RIGHT TURN", "TURN TO LIGHT", "MOVE TO LIGHT",

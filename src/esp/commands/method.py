@@ -114,13 +114,28 @@ def _flag_overrides(args: argparse.Namespace) -> dict[str, Any]:
     return out
 
 
+# Flags that never change what is learned: `esp evolve` with only these runs the paper.
+_PLACE_FLAGS = {"seed", "workers", "executor", "address"}
+
+
+def runs_paper(args: argparse.Namespace) -> bool:
+    """`esp evolve` with no task, settings file, syllabus or evolution setting (only
+    --out, --seed, --workers, --executor, --address, --pick, --candidates, --plugin)
+    runs the paper's full syllabus (figure 5); any evolution setting without --task
+    keeps the plain single-task run of the default task, as before."""
+    from esp.evolve.settings import EvolutionSettings
+
+    names = {f.name for f in fields(EvolutionSettings)} - _PLACE_FLAGS
+    given = {k for k in vars(args) if k in names or k.startswith("mutation.")}
+    return not (given or args.settings or args.params or args.syllabus)
+
+
 def cmd_evolve(args: argparse.Namespace, core) -> int:
     from esp.tasks.registry import load_plugins
 
     load_plugins(args.plugin)
-    if not args.syllabus and ("task" in vars(args) or args.settings):
+    if not args.syllabus and not runs_paper(args):
         return core(args)
-    # No task, settings file or syllabus: the paper's full syllabus (figure 5).
     args.syllabus = args.syllabus or "paper"
     from esp.evolve.settings import EvolutionSettings, load_settings, settings_to_dict
     from esp.method.runner import RunPlan, create_run
