@@ -82,6 +82,9 @@ def random_genome(rng: np.random.Generator, limits: MorphologyLimits = DEFAULT_L
     root = random_segment(rng, next_id, limits)
     next_id += 1
     segments, joints, muscles = [root], [], []
+    # muscle id -> (muscle it follows, in antiphase?): antagonists on one joint move in
+    # antiphase, a mirrored twin's muscles in step with the original's.
+    partner: dict[int, tuple[int, bool]] = {}
     names, weights = list(_JOINT_WEIGHTS), np.array(list(_JOINT_WEIGHTS.values()))
     assert set(names) <= set(JOINT_TYPES)
     for _ in range(int(rng.integers(min_extra_segments, max_extra_segments + 1))):
@@ -100,10 +103,11 @@ def random_genome(rng: np.random.Generator, limits: MorphologyLimits = DEFAULT_L
                        orientation=tuple(float(x) for x in rng.uniform(-0.5, 0.5, 3)),
                        scale=float(rng.uniform(0.75, 1.0)))]
         next_id += 1
-        if rng.random() < 0.3:
-            # A reflected twin edge gives a symmetric pair of limbs.
-            edges.append(replace(edges[0], id=next_id, reflect=True,
-                                 anchor=(anchor[0], -anchor[1], anchor[2])))
+        twin = None
+        if rng.random() < 0.4:
+            # A reflected twin edge gives a symmetric pair of limbs: same genes, mirrored
+            # across the parent's y = 0 plane by expression itself.
+            twin = replace(edges[0], id=next_id, reflect=not edges[0].reflect)
             next_id += 1
         if seg.recursive_limit > 1:
             edges.append(Joint(id=next_id, parent=seg.id, child=seg.id, type=kind,
@@ -116,10 +120,20 @@ def random_genome(rng: np.random.Generator, limits: MorphologyLimits = DEFAULT_L
                 new = antagonist_muscles(rng, next_id, e, int(rng.integers(1, 3)), limits)
                 muscles.extend(new)
                 next_id += len(new)
+                if len(new) == 2:
+                    partner[new[1].id] = (new[0].id, True)
+                if twin is not None and e is edges[0]:
+                    for m in new:
+                        muscles.append(replace(m, id=next_id, joint=twin.id))
+                        partner[next_id] = (m.id, False)
+                        next_id += 1
+        if twin is not None:
+            joints.append(twin)
     genome = Genome(root=root.id, segments=tuple(segments), joints=tuple(joints),
                     muscles=tuple(muscles))
     genome = _fit_cap(genome, limits)
-    return _random_brain(rng, normalize(genome, limits.max_segments), internal_nodes, limits)
+    return _random_brain(rng, normalize(genome, limits.max_segments), internal_nodes, limits,
+                         partner)
 
 
 def _fit_cap(genome: Genome, limits: MorphologyLimits) -> Genome:
@@ -150,7 +164,8 @@ def _phenotype_muscles(genome: Genome, limits: MorphologyLimits) -> int:
 
 
 def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, int],
-                  limits: MorphologyLimits) -> Genome:
+                  limits: MorphologyLimits,
+                  partner: dict[int, tuple[int, bool]] | None = None) -> Genome:
     brain = list(genome.brain)
     next_id = genome.next_id()
     room = limits.max_brain_nodes - len(brain)
@@ -172,6 +187,32 @@ def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, i
         readable.append(next_id)
         next_id += 1
     drivers = [n.id for n in sources + processing]
-    brain = [replace(n, inputs=(drivers[int(rng.integers(len(drivers)))],))
-             if n.type == "muscle" else n for n in brain]
+    # Effectors in expansion order; a muscle with a partner follows the partner's driver
+    # (through a shared complement node when in antiphase), so a first creature already
+    # has antagonists that alternate and mirrored limbs that move together.
+    partner = partner or {}
+    chosen: dict[tuple[int, int], int] = {}
+    inverted: dict[int, int] = {}
+    budget = counts[1] - len(sources) - len(processing)
+    wired = []
+    for n in sorted((n for n in brain if n.type == "muscle"),
+                    key=lambda n: (n.ref.gene, n.ref.instance)):
+        driver = drivers[int(rng.integers(len(drivers)))]
+        follow = partner.get(n.ref.gene)
+        if follow is not None and (follow[0], n.ref.instance) in chosen:
+            base = chosen[(follow[0], n.ref.instance)]
+            if not follow[1]:
+                driver = base
+            elif base in inverted:
+                driver = inverted[base]
+            elif budget > 0:
+                opposite = BrainNode(id=next_id, type="complement", inputs=(base,))
+                processing.append(opposite)
+                inverted[base] = driver = next_id
+                next_id += 1
+                budget -= 1
+        chosen[(n.ref.gene, n.ref.instance)] = driver
+        wired.append(replace(n, inputs=(driver,)))
+    by_id = {n.id: n for n in wired}
+    brain = [by_id.get(n.id, n) for n in brain]
     return replace(genome, brain=tuple(brain + sources + processing))
