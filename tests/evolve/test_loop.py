@@ -129,3 +129,16 @@ def test_continuing_a_stage_with_other_settings_is_refused(tmp_path):
         evolve(EvolutionSettings(**{**SETTINGS.__dict__, "workers": 2}),
                executor=SerialExecutor(), store=store)
         assert store.last_generation(1) == 2
+
+
+def test_a_wider_first_draw_fills_generation_0_only(tmp_path):
+    wide = EvolutionSettings(**{**SETTINGS.__dict__, "initial_factor": 3})
+    result = run_into(tmp_path / "run", SerialExecutor(), wide)
+    assert [h.evaluations for h in result.history][:2] == [18, 6 - wide.elite]
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        first = store.individuals(1, 0)
+        second = store.individuals(1, 1)
+    assert len(first) == 18 and len(second) == 6
+    # The elites of generation 1 are the best of the wide draw.
+    best = sorted(first, key=lambda r: -r.fitness)[: wide.elite]
+    assert [r.genome for r in second[: wide.elite]] == [r.genome for r in best]

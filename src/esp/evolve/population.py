@@ -96,10 +96,13 @@ def _plain(doc: dict) -> dict:
 
 def initial_population(settings: EvolutionSettings, variation: Variation,
                        seeds: Sequence[dict] | None = None) -> list[Individual]:
-    """Generation 0: random genomes, or the given seed genomes followed by mutants of
-    them (seed i % len(seeds)) up to the population size."""
+    """Generation 0: random genomes (`population * initial_factor` of them: most random
+    creatures cannot move at all, so a wider first draw gives selection more to start
+    from), or the given seed genomes followed by mutants of them (seed i % len(seeds))
+    up to the population size."""
     out: list[Individual] = []
-    for index in range(settings.population):
+    size = settings.population if seeds else settings.population * settings.initial_factor
+    for index in range(size):
         rng = rng_for(settings.seed, 0, index, PURPOSE_INIT)
         if not seeds:
             out.append(Individual(genome=variation.random(rng), origin="random"))

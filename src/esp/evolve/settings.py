@@ -53,6 +53,8 @@ class EvolutionSettings:
     population: int = _opt(100, "individuals per generation", cli=True)
     generations: int = _opt(60, "generations to run, generation 0 included", cli=True)
     elite: int = _opt(3, "best individuals copied unchanged into the next generation", cli=True)
+    initial_factor: int = _opt(
+        1, "generation 0 holds population x this many random creatures", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     survivors: float = _opt(
         0.25, "fraction of each generation, best first, that may become parents", cli=True)
@@ -248,6 +250,8 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("elite", f"must be in [0, population), got {s.elite}")
     if s.selection not in SELECTIONS:
         bad("selection", f"must be one of {', '.join(SELECTIONS)}, got {s.selection!r}")
+    if not 1 <= s.initial_factor <= 100:
+        bad("initial_factor", f"must be in [1, 100], got {s.initial_factor}")
     if not 0.0 < s.survivors <= 1.0:
         bad("survivors", f"must be in (0, 1], got {s.survivors}")
     for name in ("crossover_rate", "graft_rate"):
