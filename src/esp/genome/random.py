@@ -1,8 +1,12 @@
 """Random initial creatures for evolution (Sims 1994 as used in paper section 2.1).
 
-A root plus a few segment genes joined by edges, now and then recursive or reflected,
-muscles in antagonist pairs across each joint, and a small brain of oscillators,
-constants and processing nodes wired so that every effector has a driver.
+Two kinds, drawn half and half. A free graph: a root plus a few segment genes joined by
+edges, now and then recursive or reflected. A bilateral body: a box with one or two
+mirrored pairs of limbs on its sides (Sims' creatures are mostly symmetric; measured on
+FORWARD LOCOMOTION, random free graphs almost never move at all, while random bilateral
+bodies often crawl). Either way muscles come in antagonist pairs across each joint, and
+a small brain of oscillators, constants and processing nodes drives every effector:
+antagonists in antiphase, mirrored limbs in step.
 """
 
 from __future__ import annotations
@@ -74,10 +78,59 @@ def antagonist_muscles(rng: np.random.Generator, mid: int, joint: Joint, count: 
     return out
 
 
+def random_bilateral(rng: np.random.Generator, limits: MorphologyLimits = DEFAULT_LIMITS,
+                     internal_nodes: tuple[int, int] = (5, 25)) -> Genome:
+    """A box body with one or two mirrored pairs of limbs on its sides."""
+    lo, hi = limits.half_size
+
+    def size(*ranges):
+        return tuple(float(min(max(rng.uniform(a, b), lo), hi)) for a, b in ranges)
+
+    root = Segment(id=1, shape="box", size=size((0.08, 0.2), (0.06, 0.15), (0.03, 0.08)),
+                   density=float(rng.uniform(limits.density[0], 900.0)),
+                   friction=float(rng.uniform(*limits.friction)))
+    segments, joints, muscles = [root], [], []
+    partner: dict[int, tuple[int, bool]] = {}
+    next_id = 2
+    for _ in range(int(rng.integers(1, 3))):
+        limb = Segment(id=next_id, shape=str(rng.choice(["box", "capsule"])),
+                       size=size((0.04, 0.15), (0.03, 0.12), (0.03, 0.1)),
+                       density=float(rng.uniform(limits.density[0], 900.0)),
+                       friction=float(rng.uniform(*limits.friction)))
+        segments.append(limb)
+        edge = Joint(id=next_id + 1, parent=root.id, child=limb.id,
+                     type="revolute" if rng.random() < 0.8 else "spherical",
+                     anchor=(float(rng.uniform(-1, 1)), 1.0, float(rng.uniform(-1, 0.5))),
+                     orientation=tuple(float(x) for x in rng.uniform(-1.5, 1.5, 3)))
+        twin = replace(edge, id=next_id + 2, reflect=True)
+        joints += [edge, twin]
+        next_id += 3
+        strength = float(np.exp(rng.uniform(math.log(500.0),
+                                            math.log(limits.muscle_strength[1]))))
+        pz = float(rng.uniform(-1, 1))
+        pair = [Muscle(id=next_id + k, joint=edge.id, parent_point=(side, 1.0, pz),
+                       child_point=random_unit(rng), strength=strength)
+                for k, side in enumerate((1.0, -1.0))]
+        partner[pair[1].id] = (pair[0].id, True)
+        next_id += 2
+        for m in pair:
+            muscles += [m, replace(m, id=next_id, joint=twin.id)]
+            partner[next_id] = (m.id, False)
+            next_id += 1
+    genome = Genome(root=root.id, segments=tuple(segments), joints=tuple(joints),
+                    muscles=tuple(muscles))
+    return _random_brain(rng, normalize(genome, limits.max_segments), internal_nodes, limits,
+                         partner, oscillate=True)
+
+
 def random_genome(rng: np.random.Generator, limits: MorphologyLimits = DEFAULT_LIMITS,
                   min_extra_segments: int = 1, max_extra_segments: int = 5,
-                  internal_nodes: tuple[int, int] = (5, 25)) -> Genome:
-    """A plausible, valid, normalized first creature within the segment cap."""
+                  internal_nodes: tuple[int, int] = (5, 25),
+                  bilateral: float = 0.5) -> Genome:
+    """A plausible, valid, normalized first creature within the segment cap: with
+    probability `bilateral` a bilateral body, else a free graph (module docstring)."""
+    if rng.random() < bilateral:
+        return random_bilateral(rng, limits, internal_nodes)
     next_id = 1
     root = random_segment(rng, next_id, limits)
     next_id += 1
@@ -165,7 +218,8 @@ def _phenotype_muscles(genome: Genome, limits: MorphologyLimits) -> int:
 
 def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, int],
                   limits: MorphologyLimits,
-                  partner: dict[int, tuple[int, bool]] | None = None) -> Genome:
+                  partner: dict[int, tuple[int, bool]] | None = None,
+                  oscillate: bool = False) -> Genome:
     brain = list(genome.brain)
     next_id = genome.next_id()
     room = limits.max_brain_nodes - len(brain)
@@ -174,7 +228,13 @@ def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, i
     sources = []
     for k in range(n_sources):
         kind = "sinusoidal" if k == 0 or rng.random() < 0.75 else "constant"
-        sources.append(BrainNode(id=next_id, type=kind, params=random_params(rng, kind)))
+        params = random_params(rng, kind)
+        if kind == "sinusoidal":
+            # First oscillators swing wide and not too slowly: measured, a half-amplitude
+            # or sub-0.5 Hz drive rarely moves a first body at all.
+            params.update(amplitude=float(rng.uniform(0.6, 1.0)),
+                          frequency=float(rng.uniform(0.5, 4.0)))
+        sources.append(BrainNode(id=next_id, type=kind, params=params))
         next_id += 1
     readable = [n.id for n in brain if n.type in SENSOR_TYPES] + [n.id for n in sources]
     processing = []
@@ -195,9 +255,12 @@ def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, i
     inverted: dict[int, int] = {}
     budget = counts[1] - len(sources) - len(processing)
     wired = []
+    # `oscillate`: drivers straight from oscillators (a muscle fed a near-constant signal
+    # never moves its limb).
+    pool = [n.id for n in sources if n.type == "sinusoidal"] if oscillate else drivers
     for n in sorted((n for n in brain if n.type == "muscle"),
                     key=lambda n: (n.ref.gene, n.ref.instance)):
-        driver = drivers[int(rng.integers(len(drivers)))]
+        driver = pool[int(rng.integers(len(pool)))]
         follow = partner.get(n.ref.gene)
         if follow is not None and (follow[0], n.ref.instance) in chosen:
             base = chosen[(follow[0], n.ref.instance)]
