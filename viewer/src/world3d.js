@@ -75,6 +75,19 @@ export class World3D {
       m.userData.ring = ring;
       return m;
     });
+    // Targets: a lone disc (vulnerable, green) or a stack of three (dangerous, red), as
+    // esp.sim.world builds them (disc radius 0.15 m, half thickness 0.02 m, 0.2 m apart).
+    for (const t of st.targets || []) {
+      const discs = t.kind === "stack" ? 3 : 1;
+      const color = t.lethal ? 0xc62828 : 0x2e7d32;
+      for (let k = 0; k < discs; k++) {
+        const disc = new THREE.Mesh(new THREE.CylinderGeometry(0.15, 0.15, 0.04, 32),
+          new THREE.MeshStandardMaterial({ color, roughness: 0.5 }));
+        disc.rotation.x = Math.PI / 2;
+        disc.position.set(t.position[0], t.position[1], 0.021 + 0.2 * k);
+        this.group.add(disc);
+      }
+    }
     const n = (st.muscles || []).length;
     this.muscleGeom = new THREE.BufferGeometry();
     this.muscleGeom.setAttribute("position", new THREE.Float32BufferAttribute(new Float32Array(6 * n), 3));
