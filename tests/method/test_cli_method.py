@@ -84,3 +84,28 @@ def test_the_tutorial_plugin_adds_a_skill_end_to_end(tmp_path, monkeypatch):
     final = json.loads((out / "final.json").read_text())
     assert [k["name"] for k in final["skills"]] == ["FORWARD LOCOMOTION", "STAND TALL"]
     assert "stand_tall" in sys.modules
+
+
+def test_a_syllabus_can_start_from_a_chosen_creature(tmp_path):
+    # Paper 4.1: a FORWARD LOCOMOTION result was chosen, then taught the later skills.
+    import sqlite3
+
+    from esp.genome.codec import genome_to_dict, load_genome
+
+    start = EXAMPLES.parents[1] / "zoo" / "light_seeker.json"
+    out = tmp_path / "run"
+    assert main(["evolve", "--syllabus", "turns", "--start", str(start), "--out", str(out),
+                 *TINY]) == 0
+    con = sqlite3.connect(out / "run.db")
+    first = con.execute("select genome from individuals where stage_id = 1 and "
+                        "generation = 0 and idx = 0").fetchone()[0]
+    con.close()
+    assert json.loads(first) == json.loads(json.dumps(genome_to_dict(load_genome(start))))
+
+
+def test_start_without_a_syllabus_is_refused(tmp_path, capsys):
+    start = EXAMPLES.parents[1] / "zoo" / "light_seeker.json"
+    assert main(["evolve", "--task", "forward", "--start", str(start),
+                 "--out", str(tmp_path / "run")]) == 2
+    assert "start" in capsys.readouterr().err
+    assert not (tmp_path / "run").exists()

@@ -54,6 +54,9 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    help="after each stage take the champion (best) or pause for `esp pick`")
     p.add_argument("--candidates", type=int, default=5,
                    help="candidates offered per stage with --pick ask")
+    p.add_argument("--start", type=Path, metavar="GENOME",
+                   help="syllabus runs: the first stage evolves from this creature (paper "
+                   "4.1: a chosen FORWARD LOCOMOTION result) instead of random ones")
     p.add_argument("--plugin", action="append", default=[], metavar="MODULE",
                    help="import a module that registers tasks (repeatable)")
     p = sub.choices["trace"]
@@ -135,6 +138,9 @@ def cmd_evolve(args: argparse.Namespace, core) -> int:
 
     load_plugins(args.plugin)
     if not args.syllabus and not runs_paper(args):
+        if args.start is not None:
+            raise InputError("<argument>", "start", "only a syllabus run starts from a "
+                             "creature; give --syllabus too")
         return core(args)
     args.syllabus = args.syllabus or "paper"
     from esp.evolve.settings import EvolutionSettings, load_settings, settings_to_dict
@@ -152,8 +158,13 @@ def cmd_evolve(args: argparse.Namespace, core) -> int:
         overrides["mutation"] = {**settings_to_dict(base)["mutation"], **overrides["mutation"]}
     syllabus = load_syllabus(args.syllabus, args.plugin)
     base = settings_to_dict(load_settings(args.settings)) if args.settings else {}
+    start = None
+    if args.start is not None:
+        from esp.genome.codec import genome_to_dict, load_genome
+
+        start = genome_to_dict(load_genome(args.start))
     plan = RunPlan(syllabus=syllabus, base=base, overrides=overrides, pick=args.pick,
-                   candidates=args.candidates, plugins=tuple(args.plugin))
+                   candidates=args.candidates, plugins=tuple(args.plugin), start=start)
     import time
 
     out = args.out or Path("runs") / f"{syllabus.name}-{time.strftime('%Y%m%d-%H%M%S')}"

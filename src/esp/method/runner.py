@@ -2,10 +2,11 @@
 
 Each syllabus skill is one stage: a full evolution (esp.evolve.loop.evolve) whose
 generation 0 is the previous stage's chosen creature plus mutants of it made under the
-stage's Permissions (the first stage starts from random creatures). A stage with a
-target fitness that it misses is tried again, as a fresh evolution with its own seed, up
-to `attempts` times; if every attempt misses, the best attempt goes on. Its champion (or,
-with pick "ask", the candidate a person picks with `esp pick`) is encapsulated
+stage's Permissions (the first stage starts from random creatures, or from a given
+one). A stage with a target fitness that it misses is tried again, as a fresh evolution
+with its own seed, up to `attempts` times; if every attempt misses, the best attempt goes
+on. Its champion (or, with pick "ask", the candidate a person picks with `esp pick`) is
+encapsulated
 (esp.method.encapsulate) and seeds the next stage. After the first skill whose task is
 `forward`, the locomotion direction is measured (esp.method.control).
 
@@ -48,7 +49,8 @@ PICKS = ("best", "ask")
 class RunPlan:
     """Everything a syllabus run needs, saved as the run's settings so `esp resume` needs
     nothing else. base: settings under the syllabus (a --settings file); overrides:
-    command-line settings over every stage; candidates: how many to offer with pick ask."""
+    command-line settings over every stage; candidates: how many to offer with pick ask;
+    start: a genome document the first stage evolves from, instead of random creatures."""
 
     syllabus: Syllabus
     base: Mapping[str, Any] = field(default_factory=dict)
@@ -56,12 +58,14 @@ class RunPlan:
     pick: str = "best"
     candidates: int = 5
     plugins: tuple[str, ...] = ()
+    start: Mapping[str, Any] | None = None
 
 
 def plan_to_dict(plan: RunPlan) -> dict:
     return {"syllabus": syllabus_to_dict(plan.syllabus), "source": plan.syllabus.source,
             "base": dict(plan.base), "overrides": dict(plan.overrides), "pick": plan.pick,
-            "candidates": plan.candidates, "plugins": list(plan.plugins)}
+            "candidates": plan.candidates, "plugins": list(plan.plugins),
+            "start": plan.start}
 
 
 def plan_from_dict(data: Mapping[str, Any], source: str) -> RunPlan:
@@ -69,7 +73,7 @@ def plan_from_dict(data: Mapping[str, Any], source: str) -> RunPlan:
     syllabus = syllabus_from_dict(data["syllabus"], data.get("source", source))
     return RunPlan(syllabus=syllabus, base=data["base"], overrides=data["overrides"],
                    pick=data["pick"], candidates=int(data["candidates"]),
-                   plugins=tuple(data.get("plugins", [])))
+                   plugins=tuple(data.get("plugins", [])), start=data.get("start"))
 
 
 def stage_name(skill: str, attempt: int) -> str:
@@ -144,7 +148,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
     """Run or continue every stage in order (module docstring)."""
     evaluate_fn = PluginEvaluate(plan.plugins) if plan.plugins else evaluate
     syllabus = plan.syllabus
-    seed_doc: dict | None = None
+    seed_doc: dict | None = dict(plan.start) if plan.start is not None else None
     summary = []
     for i, skill in enumerate(syllabus.skills):
         done = _encapsulated(store, skill)
