@@ -6,8 +6,7 @@ stage's Permissions (the first stage starts from random creatures, or from a giv
 one). A stage with a target fitness that it misses is tried again, as a fresh evolution
 with its own seed, up to `attempts` times; if every attempt misses, the best attempt goes
 on. Its champion (or, with pick "ask", the candidate a person picks with `esp pick`) is
-encapsulated
-(esp.method.encapsulate) and seeds the next stage. After the first skill whose task is
+encapsulated (esp.method.encapsulate) and seeds the next stage. After the first skill whose task is
 `forward`, the locomotion direction is measured (esp.method.control).
 
 Everything lives in the run database, so `esp resume` continues from any point, mid-stage
