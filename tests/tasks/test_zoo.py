@@ -1,0 +1,38 @@
+"""The zoo's creatures still do what their files say, under today's code and physics."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from esp.genome.codec import load_genome
+from esp.tasks.evaluate import EvalRequest, evaluate_genome
+
+ZOO = Path(__file__).resolve().parents[2] / "zoo"
+
+
+def meta(name: str) -> dict:
+    return json.loads((ZOO / f"{name}.meta.json").read_text())
+
+
+@pytest.mark.parametrize("path", sorted(ZOO.glob("*.json")), ids=lambda p: p.name)
+def test_every_zoo_creature_loads_and_says_where_it_came_from(path):
+    if path.name.endswith(".meta.json"):
+        pytest.skip("a metadata file")
+    load_genome(path)
+    info = meta(path.stem)
+    assert info["origin"] in ("evolved", "hand-designed")
+    if info["origin"] == "evolved":
+        assert info["command"].startswith("esp ")
+
+
+def test_the_evolved_walker_covers_a_body_length_per_second_over_ten_seconds():
+    genome = load_genome(ZOO / "forward.json")
+    ev = evaluate_genome(genome, EvalRequest(task="forward"))
+    assert ev.failure is None
+    figures = ev.details["scenarios"][0]
+    # Measured over 10 s after settling, its twins' travel already subtracted.
+    assert figures["body_lengths_per_second"] >= 1.0
+    assert ev.fitness == pytest.approx(meta("forward")["fitness"], rel=1e-9)
