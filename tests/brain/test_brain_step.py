@@ -47,8 +47,9 @@ def test_pandemonium_highest_sigma_wins_ties_to_first_listed_and_zero_means_none
     assert last[spec.row(65)] == 0.0 and last[spec.row(66)] == pytest.approx(0.6)
     # downstream of a suppressed sigma the signal is silent
     assert last[spec.row(70)] == 0.0
-    # step 0: every sigma reads 0, nobody wins
-    assert result.winners[0].tolist() == [-1, -1, -1]
+    # sigma nodes are immediate: they read this step's constants, so the competition is
+    # already decided in the very first step
+    assert result.winners[0].tolist() == [1, -1, 1]
 
 
 @pytest.mark.parametrize("backend", BACKENDS)

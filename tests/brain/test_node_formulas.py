@@ -38,8 +38,11 @@ CASES = {
     17: (node(17, "switch", [C03, C02, C09]), 0.0, 0.9),
     18: (node(18, "absolute_difference", [C03, C05]), 0.0, 0.2),
     19: (node(19, "sigma", []), 0.0, 0.0),  # no inputs
-    20: (node(20, "sigma", [C03, C05, C01]), 0.0, 0.9),
-    21: (node(21, "sigma", [C07, C05]), 0.0, 1.0),
+    # sigma and gate are immediate: they read this step's outputs, already at step 0
+    20: (node(20, "sigma", [C03, C05, C01]), 0.9, 0.9),
+    21: (node(21, "sigma", [C07, C05]), 1.0, 1.0),
+    28: (node(28, "gate", [C03, C05]), 0.15, 0.15),
+    29: (node(29, "gate", [C07, 20]), 0.63, 0.63),  # reads another immediate node
     22: (node(22, "multiply", [C03]), 0.0, 0.0),  # missing input reads 0
     23: (node(23, "sum", [C03]), 0.0, 0.3),
     24: (node(24, "muscle", [C07]), 0.0, 0.7),  # unbound effector still computes clip(x)

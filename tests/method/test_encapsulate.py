@@ -1,10 +1,8 @@
 """Encapsulation (paper section 3.2, figure 6) on evolved and random brains: sigma at 1
-reproduces the skill bit for bit (allowing for the inserted nodes' latency), sigma at 0
+reproduces the skill bit for bit (the inserted nodes add no latency), sigma at 0
 silences it, and no genome operator ever alters a locked part."""
 
 from __future__ import annotations
-
-from dataclasses import replace
 
 import method_creatures as mc
 import numpy as np
@@ -19,8 +17,7 @@ from esp.genome.crossover import crossover, graft
 from esp.genome.mutate import MutationRates, Permissions, locked_parts, mutate
 from esp.genome.random import random_genome
 from esp.genome.sync import phenotype_refs
-from esp.genome.types import BrainNode
-from esp.method.encapsulate import encapsulate, gate_ids, latency
+from esp.method.encapsulate import encapsulate, gate_ids
 from esp.tasks.evaluate import EvalRequest, prepare, run_scenario
 
 GENOMES = [("evolved", mc.evolved), ("random-3", lambda: mc.with_muscles(3)),
@@ -42,31 +39,14 @@ def controls_open_loop(genome, steps, seed, drive=None):
 
 
 @pytest.mark.parametrize("name,make", GENOMES)
-def test_sigma_at_one_gives_the_same_muscle_signals_after_the_inserted_latency(name, make):
+def test_sigma_at_one_gives_exactly_the_same_muscle_signals_on_the_same_steps(name, make):
     before = make()
     after = encapsulate(before, "SKILL")
     sigma = after.skills[0].sigma
-    lag = set(latency(before).values())
-    assert lag == {2}
     a = controls_open_loop(before, 300, 7)
     b = controls_open_loop(after, 300, 7, {sigma: 1.0})
-    assert np.array_equal(b[2:], a[:-2])
+    assert np.array_equal(a, b)
     assert a[10:].any(), "the skill should drive its muscles at all"
-
-
-def latency_twin(before):
-    """The original brain with two exact identity nodes (scale, gain 1) in front of
-    every muscle: the same latency encapsulation adds, and nothing else."""
-    brain, nid = [], before.next_id()
-    for n in before.brain:
-        if n.type == "muscle":
-            one = BrainNode(id=nid, type="scale", params={"gain": 1.0}, inputs=n.inputs[:1])
-            two = BrainNode(id=nid + 1, type="scale", params={"gain": 1.0}, inputs=(nid,))
-            nid += 2
-            brain += [one, two]
-            n = replace(n, inputs=(two.id,))
-        brain.append(n)
-    return replace(before, brain=tuple(brain))
 
 
 @pytest.mark.parametrize("name,make", GENOMES[:2])
@@ -75,7 +55,7 @@ def test_sigma_at_one_gives_bit_identical_closed_loop_traces(name, make):
     after = encapsulate(before, "SKILL")
     request = EvalRequest(task="forward", params={"duration": 1.0, "settle": 0.2})
     runs = []
-    for genome, drive in ((latency_twin(before), {}), (after, {after.skills[0].sigma: 1.0})):
+    for genome, drive in ((before, {}), (after, {after.skills[0].sigma: 1.0})):
         _, _, scenarios, built, brain = prepare(genome, request)
         runs.append(run_scenario(built, brain, scenarios[0], drive=drive, record_every=1))
     assert runs[0].failure is None and runs[1].failure is None
@@ -122,7 +102,12 @@ def test_a_second_skill_reuses_the_muscle_sigma_nodes_and_joins_its_group():
                    Permissions(body=False, muscles=False, photoreceptors=False))
     second = encapsulate(grown, "B", [["A", "B"]])
     validate(second)
-    assert set(latency(grown).values()) == {1}
+    # Outside any group (a tie in one would suppress B), B drives exactly as it did.
+    alone = encapsulate(grown, "B")
+    a = controls_open_loop(grown, 200, 5, {first.skills[0].sigma: 1.0})
+    b = controls_open_loop(alone, 200, 5, {first.skills[0].sigma: 1.0,
+                                           alone.skills[1].sigma: 1.0})
+    assert np.array_equal(a, b)
     assert second.pandemonium == (("A", "B"),)
     muscle_sigmas = [n for n in second.brain if n.type == "sigma"
                      and n.id not in (second.skills[0].sigma, second.skills[1].sigma)]

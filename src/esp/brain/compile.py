@@ -49,6 +49,14 @@ class BrainSpec:
     group_start: int32 [g + 1], group_member: int32 [...]: per pandemonium group the rows
       of its skills' sigma nodes, in the group's listed order (-1: sigma node missing).
     group_skills: per group, the skill names in the same order.
+    immediate_rows: int32 [m] the immediate nodes (sigma, gate) in the order they are
+      computed each step, after all other nodes; a pandemonium group's members come
+      together and its winner is settled right after the last of them (so every node
+      reading a sigma sees it after the competition).
+    immediate_after: int32 [m + 2]: the groups settled after position k are
+      immediate_groups[after[k]:after[k + 1]]; immediate_groups[after[m]:after[m + 1]]
+      are groups with no member present, settled (no winner) at the end.
+    immediate_groups: int32 [...] group indices.
     n_muscles / n_receptors: phenotype counts the bindings index into.
     """
 
@@ -64,6 +72,9 @@ class BrainSpec:
     group_start: np.ndarray
     group_member: np.ndarray
     group_skills: tuple[tuple[str, ...], ...]
+    immediate_rows: np.ndarray
+    immediate_after: np.ndarray
+    immediate_groups: np.ndarray
     n_muscles: int
     n_receptors: int
 
@@ -153,6 +164,72 @@ def compile_brain(
         group_start=_frozen(group_start),
         group_member=_frozen(np.array(members, np.int32)),
         group_skills=tuple(tuple(g) for g in genome.pandemonium),
+        **immediate_schedule(types, input_start, inputs, group_start, members),
         n_muscles=len(muscle_refs),
         n_receptors=len(receptor_refs),
     )
+
+
+def immediate_schedule(types, input_start, inputs, group_start, members) -> dict:
+    """The order immediate nodes are computed in (BrainSpec.immediate_rows and friends).
+
+    Units are single immediate nodes, or all present members of pandemonium groups that
+    share a member; units are ordered by their dependencies on other immediate nodes
+    (Kahn's algorithm, lowest row first among the ready ones, so the order is defined).
+    Should immediate nodes ever form a cycle, the rest follow in row order and read
+    whatever their inputs hold at that moment: still deterministic.
+    """
+    immediate_codes = {t.code for t in NODE_TYPES.values() if t.immediate}
+    rows = [i for i, code in enumerate(types) if int(code) in immediate_codes]
+    is_imm = set(rows)
+    # Union the groups that share a present member into units.
+    unit_of: dict[int, int] = {r: r for r in rows}
+
+    def find(r: int) -> int:
+        while unit_of[r] != r:
+            unit_of[r] = unit_of[unit_of[r]]
+            r = unit_of[r]
+        return r
+
+    n_groups = len(group_start) - 1
+    present = [[r for r in members[group_start[g]:group_start[g + 1]] if r in is_imm]
+               for g in range(n_groups)]
+    for group in present:
+        for r in group[1:]:
+            a, b = find(group[0]), find(r)
+            if a != b:
+                unit_of[max(a, b)] = min(a, b)
+    units: dict[int, list[int]] = {}
+    for r in rows:
+        units.setdefault(find(r), []).append(r)
+    needs = {u: {find(int(inputs[k])) for r in members_ for k in
+                 range(input_start[r], input_start[r + 1])
+                 if int(inputs[k]) in is_imm and find(int(inputs[k])) != u}
+             for u, members_ in units.items()}
+    order: list[int] = []
+    done: set[int] = set()
+    while len(done) < len(units):
+        ready = sorted(u for u in units if u not in done and needs[u] <= done)
+        if not ready:  # a cycle: finish in row order
+            ready = sorted(u for u in units if u not in done)
+        for u in ready[:1]:
+            order.append(u)
+            done.add(u)
+    out_rows: list[int] = []
+    after: list[int] = [0]
+    groups: list[int] = []
+    settled: set[int] = set()
+    for u in order:
+        for r in units[u]:
+            out_rows.append(r)
+            after.append(len(groups))
+        for g in range(n_groups):
+            if present[g] and find(present[g][0]) == u:
+                groups.append(g)
+                settled.add(g)
+        after[-1] = len(groups)
+    groups.extend(g for g in range(n_groups) if g not in settled)
+    after.append(len(groups))
+    return {"immediate_rows": _frozen(np.array(out_rows, np.int32)),
+            "immediate_after": _frozen(np.array(after, np.int32)),
+            "immediate_groups": _frozen(np.array(groups, np.int32))}

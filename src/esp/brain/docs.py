@@ -12,9 +12,12 @@ checks it is up to date. Every output is in [0, 1]. `x`, `y`, `z` are the first,
 and third inputs (a missing input reads 0), `t` is brain time (physics step count times
 timestep) and `dt` the timestep. The brain steps once per physics step with a
 synchronous update: every new output is computed from the previous step's outputs;
-sensor nodes output the current reading. Then drive overrides hold chosen nodes, then
-pandemonium: in each group the skill whose sigma node is highest keeps it and the
-others' sigma outputs become 0 (ties: the skill listed first; all 0: no winner).
+sensor nodes output the current reading; drive overrides then hold chosen nodes. The
+*immediate* nodes (sigma, gate: the parts encapsulation adds) come last, in dependency
+order, computed from this step's outputs, so putting a skill behind its sigma node adds
+no delay; pandemonium settles each group as soon as its members are computed: the skill
+whose sigma node is highest keeps it and the others' sigma outputs become 0 (ties: the
+skill listed first; all 0: no winner).
 """
 
 

@@ -9,6 +9,12 @@ tested against these.
 Every output is in [0, 1]. `x`, `y`, `z` are the first, second and third inputs (a missing
 input reads as 0); `t` is brain time in seconds (physics step count times timestep),
 `dt` the timestep. docs/brain.md is generated from this table.
+
+Synchronous update: a node reads the previous step's outputs of its inputs, so a signal
+moves one node per step, except through *immediate* nodes (sigma and gate, the parts
+encapsulation adds): they are computed after all others, in dependency order, from this
+step's outputs. Putting a skill behind its sigma node and gates therefore delays none of
+its signals, and with sigma at 1 the skill drives its muscles exactly as before.
 """
 
 from __future__ import annotations
@@ -50,6 +56,9 @@ class NodeType:
     evaluate: Formula
     special: bool = False  # created by the system, never by add-node mutation
     sensor: bool = False
+    # Computed within the step from this step's outputs, after every other node (in
+    # dependency order), so encapsulation adds no latency (esp.method.encapsulate).
+    immediate: bool = False
 
 
 def clip(v: float) -> float:
@@ -134,8 +143,8 @@ _TYPES = [
              "x from `steps` brain steps ago (0 until then)", _delay),
     NodeType("absolute_difference", 12, 2, {}, "|x - y|",
              lambda x, p, s, t, dt: clip(abs(_arg(x, 0) - _arg(x, 1)))),
-    NodeType("sigma", 13, None, {}, "clip(sum of all inputs); 0 with no inputs", _sum_all,
-             special=True),
+    NodeType("sigma", 13, None, {}, "clip(sum of all inputs); 0 with no inputs; immediate",
+             _sum_all, special=True, immediate=True),
     NodeType("muscle", 14, 1, {}, "clip(x); drives the muscle's activation",
              lambda x, p, s, t, dt: clip(_arg(x, 0)), special=True),
     NodeType("muscle_length", 15, 0, {}, "clip(L / rest_length - 0.5)", _sensor,
@@ -144,6 +153,10 @@ _TYPES = [
              "clip(sum over lights of strength c / (1 + (d / falloff)^2)), 0 if occluded or c <= 0",
              _sensor, special=True, sensor=True),
 ]
+
+_TYPES.append(NodeType(
+    "gate", 17, 2, {}, "x y; immediate (a multiply node encapsulation puts into a wire)",
+    lambda x, p, s, t, dt: clip(_arg(x, 0) * _arg(x, 1)), special=True, immediate=True))
 
 NODE_TYPES: dict[str, NodeType] = {t.name: t for t in _TYPES}
 

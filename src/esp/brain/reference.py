@@ -2,13 +2,15 @@
 
 A `ReferenceBrain` is the stateful instance of a stateless `BrainSpec`. One `step` is one
 brain step, in this order:
-1. synchronous update: every node's new output is computed by the formula in
-   esp.brain.nodes from the previous step's outputs; sensor nodes output the current
-   sensor reading (0 when unbound);
-2. drive overrides: listed rows are held at their given value (clipped to [0, 1]);
-3. pandemonium: per group, the member whose sigma output is highest keeps it and every
-   other member's sigma output becomes 0; ties go to the member listed first; when all
-   are 0 nobody wins (winner -1).
+1. synchronous update: every node but the immediate ones (sigma, gate) is computed by
+   the formula in esp.brain.nodes from the previous step's outputs; sensor nodes output
+   the current sensor reading (0 when unbound);
+2. drive overrides of those nodes: listed rows are held at their value (clipped to
+   [0, 1]);
+3. immediate nodes, in `spec.immediate_rows` order, from this step's outputs; a driven
+   one is then held at its value; after a pandemonium group's last member, the member
+   whose sigma output is highest keeps it and every other member's becomes 0 (ties go to
+   the member listed first; all 0: nobody wins, winner -1), before anything reads them.
 Muscle (effector) node outputs are the actuator controls.
 
 The native loop (esp/sim/native/loop.c) does the same in the same operation order and
@@ -70,6 +72,8 @@ class ReferenceBrain:
         prev = self.outputs
         new = [0.0] * spec.n_nodes
         for i, ntype in enumerate(self._types):
+            if ntype.immediate:
+                continue
             if ntype.code in _SENSOR_CODES:
                 b = int(spec.sensor_index[i])
                 src = muscle_signals if ntype.name == "muscle_length" else receptor_signals
@@ -77,21 +81,38 @@ class ReferenceBrain:
                 continue
             x = tuple(prev[r] if r >= 0 else 0.0 for r in self._inputs[i])
             new[i] = ntype.evaluate(x, self._params[i], self.states[i], t, self.timestep)
-        if overrides:
-            for row, value in overrides.items():
+        overrides = overrides or {}
+        for row, value in overrides.items():
+            if not self._types[row].immediate:
                 new[row] = clip(float(value))
-        for g, members in enumerate(self._groups):
-            best, best_value = -1, 0.0
-            for pos, row in enumerate(members):
-                # strict > : ties keep the member listed first; all-zero leaves no winner
-                if row >= 0 and new[row] > best_value:
-                    best, best_value = pos, new[row]
-            for pos, row in enumerate(members):
-                if row >= 0 and pos != best:
-                    new[row] = 0.0
-            self.winners[g] = best
+        after, groups = spec.immediate_after, spec.immediate_groups
+        for k, i in enumerate(spec.immediate_rows):
+            i = int(i)
+            x = tuple(new[r] if r >= 0 else 0.0 for r in self._inputs[i])
+            new[i] = self._types[i].evaluate(x, self._params[i], self.states[i], t,
+                                             self.timestep)
+            if i in overrides:
+                new[i] = clip(float(overrides[i]))
+            for g in groups[after[k]:after[k + 1]]:
+                self._settle(int(g), new)
+        m = len(spec.immediate_rows)
+        for g in groups[after[m]:after[m + 1]]:
+            self._settle(int(g), new)
         self.outputs = new
         return new
+
+    def _settle(self, g: int, new: list[float]) -> None:
+        """Pandemonium in group g: the most active member alone keeps its output."""
+        members = self._groups[g]
+        best, best_value = -1, 0.0
+        for pos, row in enumerate(members):
+            # strict > : ties keep the member listed first; all-zero leaves no winner
+            if row >= 0 and new[row] > best_value:
+                best, best_value = pos, new[row]
+        for pos, row in enumerate(members):
+            if row >= 0 and pos != best:
+                new[row] = 0.0
+        self.winners[g] = best
 
     def controls(self) -> list[float]:
         """Actuator control per plan muscle: its effector node's output (0 if none)."""

@@ -12,7 +12,8 @@ one where that skill is preserved and can be switched on and off as a unit:
 4. Every wire into a sigma node that this stage made (any input that is not the gate of
    an earlier skill: wires from the skill's nodes, and also wires this stage laid from
    sensors or earlier skills' nodes straight into muscles) gets a new multiply node
-   inserted, multiply(source, skill sigma): s' = sigma * s. The gates are locked.
+   inserted (node type `gate`, whose formula is multiply's), gate(source, skill sigma):
+   s' = sigma * s. The gates are locked.
    Because effectors now read only sigma nodes, these are all the wires leaving the skill.
 5. Genes present now are locked: every muscle and photoreceptor (the skill may rely on
    them; new ones may still be added where the syllabus allows) and, with `lock_body`
@@ -24,14 +25,13 @@ one where that skill is preserved and can be switched on and off as a unit:
 Sigma nodes stay unlocked so later stages may wire into them (esp.genome.mutate keeps
 every wire a sigma node has from a locked node).
 
-Latency. The brain updates synchronously, one step per node (docs/architecture.md), so a
-signal that went skill node -> muscle now goes skill node -> gate -> muscle sigma ->
-muscle: two brain steps more for the first skill, one (the gate) for a later skill whose
-muscles already sit behind sigma nodes. With sigma held at 1 both inserted nodes are exact
-identities on [0, 1] (x * 1 = x, clip(x) = x), so the encapsulated brain, fed the same
-sensor readings, gives bit for bit the muscle signals of the original brain
-`latency(genome)` steps later; closed loop it is bit-identical to the original
-brain with those identity nodes on the same wires. tests/method prove both.
+No latency. Sigma and gate nodes are immediate (esp.brain.nodes): they are computed
+within the step from this step's outputs, after every other node. A signal that went
+skill node -> muscle now goes skill node -> gate -> muscle sigma -> muscle and still
+reaches the muscle on the same step as before; with sigma held at 1 both inserted nodes
+are exact identities on [0, 1] (x * 1 = x, clip(x) = x), so the encapsulated skill
+drives its muscles bit for bit as the original brain did, open loop and closed loop
+(tests/method prove both).
 """
 
 from __future__ import annotations
@@ -50,13 +50,13 @@ def skill_node_ids(genome: Genome) -> list[int]:
 
 
 def gate_ids(genome: Genome) -> set[int]:
-    """Every earlier skill's gates: its multiply nodes that read its own sigma second."""
+    """Every earlier skill's gates: its gate nodes that read its own sigma second."""
     by_id = {n.id: n for n in genome.brain}
     out = set()
     for skill in genome.skills:
         for nid in skill.nodes:
             n = by_id.get(nid)
-            if n is not None and n.type == "multiply" and n.inputs[1:2] == (skill.sigma,):
+            if n is not None and n.type == "gate" and n.inputs[1:2] == (skill.sigma,):
                 out.add(nid)
     return out
 
@@ -104,7 +104,7 @@ def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
                 if src in old_gates:
                     ins.append(src)
                     continue
-                gate = BrainNode(id=next_id, type="multiply", inputs=(src, sigma.id),
+                gate = BrainNode(id=next_id, type="gate", inputs=(src, sigma.id),
                                  locked=True)
                 next_id += 1
                 gates.append(gate)
@@ -130,14 +130,6 @@ def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
         muscles=lock(genome.muscles), photoreceptors=lock(genome.photoreceptors),
         segments=lock(genome.segments) if lock_body else genome.segments,
         joints=lock(genome.joints) if lock_body else genome.joints)
-
-
-def latency(before: Genome) -> dict[int, int]:
-    """Per muscle effector id: the brain steps `encapsulate` adds between its driver and
-    the effector: 2 where it creates the muscle sigma node, 1 where one was there."""
-    fronted = muscle_sigma_ids(before)
-    return {n.id: 1 if n.inputs and n.inputs[0] in fronted else 2
-            for n in before.brain if n.type == "muscle"}
 
 
 def sigma_of(genome: Genome, skill: str) -> int:

@@ -64,6 +64,8 @@ class LoopStruct(ctypes.Structure):
         ("acc", _P), ("ist", _P),
         ("n_targets", _I), ("geom_target", _P), ("target_lethal", _P), ("target_force", _P),
         ("target_touch", _P), ("rec_target", _P), ("impact_force", _D),
+        ("n_immediate", _I), ("immediate_rows", _P), ("immediate_after", _P),
+        ("immediate_groups", _P),
     ]
 
 

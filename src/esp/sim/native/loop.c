@@ -98,6 +98,12 @@ typedef struct {
   double* rec_target;            /* [frames, n_targets] */
   /* ground impact: first measured step whose floor force reaches impact_force (N) */
   double impact_force;
+  /* immediate nodes (sigma, gate): computed after the others, in this order, from this
+     step's outputs; groups immediate_groups[after[k]:after[k+1]] settle after slot k */
+  int n_immediate;
+  const int* immediate_rows;     /* [m] */
+  const int* immediate_after;    /* [m + 2] */
+  const int* immediate_groups;
 } esp_loop;
 
 static double clip01(double v) {
@@ -111,6 +117,23 @@ static double arg(const esp_loop* L, int i, int k) {
   if (a + k >= b) return 0.0;
   int r = L->input_index[a + k];
   return r >= 0 ? L->prev[r] : 0.0;
+}
+
+/* pandemonium in group g: the most active member alone keeps its output; ties go to
+   the member listed first; all zero: no winner (-1) */
+static void settle(esp_loop* L, int g) {
+  int best = -1;
+  double best_value = 0.0;
+  int a = L->group_start[g], b = L->group_start[g + 1];
+  for (int k = a; k < b; k++) {
+    int r = L->group_member[k];
+    if (r >= 0 && L->out[r] > best_value) { best = k - a; best_value = L->out[r]; }
+  }
+  for (int k = a; k < b; k++) {
+    int r = L->group_member[k];
+    if (r >= 0 && k - a != best) L->out[r] = 0.0;
+  }
+  L->winners[g] = best;
 }
 
 /* one brain step at step index n; returns 0 or FAIL_NODETYPE */
@@ -153,13 +176,7 @@ static int brain_step(esp_loop* L, long long n, double dt) {
         break;
       }
       case ESP_T_ABSOLUTE_DIFFERENCE: v = clip01(fabs(arg(L, i, 0) - arg(L, i, 1))); break;
-      case ESP_T_SIGMA: {
-        double total = 0.0;
-        int a = L->input_start[i], b = L->input_start[i + 1];
-        for (int k = a; k < b; k++) total += L->input_index[k] >= 0 ? L->prev[L->input_index[k]] : 0.0;
-        v = clip01(total);
-        break;
-      }
+      case ESP_T_SIGMA: case ESP_T_GATE: v = 0.0; break;  /* immediate: computed below */
       case ESP_T_MUSCLE: v = clip01(arg(L, i, 0)); break;
       case ESP_T_MUSCLE_LENGTH:
         v = L->sensor_index[i] >= 0 ? L->muscle_signal[L->sensor_index[i]] : 0.0;
@@ -171,21 +188,32 @@ static int brain_step(esp_loop* L, long long n, double dt) {
     }
     L->out[i] = v;
   }
-  for (int k = 0; k < L->n_overrides; k++) L->out[L->override_row[k]] = clip01(L->override_value[k]);
-  for (int g = 0; g < L->n_groups; g++) {
-    int best = -1;
-    double best_value = 0.0;
-    int a = L->group_start[g], b = L->group_start[g + 1];
-    for (int k = a; k < b; k++) {
-      int r = L->group_member[k];
-      if (r >= 0 && L->out[r] > best_value) { best = k - a; best_value = L->out[r]; }
-    }
-    for (int k = a; k < b; k++) {
-      int r = L->group_member[k];
-      if (r >= 0 && k - a != best) L->out[r] = 0.0;
-    }
-    L->winners[g] = best;
+  for (int k = 0; k < L->n_overrides; k++) {
+    int r = L->override_row[k], c = L->type[r];
+    if (c != ESP_T_SIGMA && c != ESP_T_GATE) L->out[r] = clip01(L->override_value[k]);
   }
+  int m = L->n_immediate;
+  for (int k = 0; k < m; k++) {
+    int i = L->immediate_rows[k];
+    int a = L->input_start[i], b = L->input_start[i + 1];
+    double v;
+    if (L->type[i] == ESP_T_SIGMA) {
+      double total = 0.0;
+      for (int q = a; q < b; q++) total += L->input_index[q] >= 0 ? L->out[L->input_index[q]] : 0.0;
+      v = clip01(total);
+    } else {
+      double x = a < b && L->input_index[a] >= 0 ? L->out[L->input_index[a]] : 0.0;
+      double y = a + 1 < b && L->input_index[a + 1] >= 0 ? L->out[L->input_index[a + 1]] : 0.0;
+      v = clip01(x * y);
+    }
+    for (int q = 0; q < L->n_overrides; q++)
+      if (L->override_row[q] == i) v = clip01(L->override_value[q]);
+    L->out[i] = v;
+    for (int g = L->immediate_after[k]; g < L->immediate_after[k + 1]; g++)
+      settle(L, L->immediate_groups[g]);
+  }
+  for (int g = L->immediate_after[m]; g < L->immediate_after[m + 1]; g++)
+    settle(L, L->immediate_groups[g]);
   return 0;
 }
 

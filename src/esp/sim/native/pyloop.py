@@ -111,6 +111,9 @@ class LoopState:
             "muscle_actuator": _i32(ix.actuators), "muscle_rest": _f64(ix.muscle_rest),
             "receptor_site": _i32(ix.receptor_sites), "receptor_body": _i32(ix.receptor_bodies),
             "light_body": _i32(ix.light_bodies), "segment_body": _i32(ix.segment_bodies),
+            "immediate_rows": _i32(s.immediate_rows),
+            "immediate_after": _i32(s.immediate_after),
+            "immediate_groups": _i32(s.immediate_groups),
         }
         ptr = {k: v.ctypes.data for k, v in keep.items()}
         for name in ("out", "prev", "dprev", "delay_buf", "delay_pos", "delay_count",
@@ -129,6 +132,7 @@ class LoopState:
             speed_cap=ix.speed_cap, measure_from=self.measure_from,
             record_every=self.record_every, max_frames=self.max_frames,
             n_targets=self.n_targets, impact_force=self.impact_force,
+            n_immediate=len(s.immediate_rows),
             **ptr,
         )
 
