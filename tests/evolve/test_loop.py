@@ -14,7 +14,7 @@ from esp.evolve.settings import EvolutionSettings, ShapingStage
 from esp.store.db import RunStore
 
 # A fine speed step, so the short rollouts still give fitness that differs.
-SETTINGS = EvolutionSettings(population=6, generations=3, elite=2, seed=5,
+SETTINGS = EvolutionSettings(population=6, generations=3, elite=2, seed=1,
                              task_params={"duration": 0.5, "step": 0.0005},
                              crossover_rate=0.3, graft_rate=0.2)
 
@@ -142,3 +142,25 @@ def test_a_wider_first_draw_fills_generation_0_only(tmp_path):
     # The elites of generation 1 are the best of the wide draw.
     best = sorted(first, key=lambda r: -r.fitness)[: wide.elite]
     assert [r.genome for r in second[: wide.elite]] == [r.genome for r in best]
+
+
+def test_no_offspring_grows_a_body_where_the_stage_forbids_body_changes():
+    from esp.evolve.population import Variation
+    from esp.genome.codec import genome_from_dict
+    from esp.genome.mutate import Permissions
+
+    locked = Variation(permissions=Permissions(body=False, muscles=False,
+                                               photoreceptors=False))
+    free = Variation()
+    rng = np.random.default_rng(4)
+    grew = 0
+    for k in range(30):
+        a = free.random(np.random.default_rng([k, 1]))
+        b = free.random(np.random.default_rng([k, 2]))
+        body = genome_from_dict(a).segments, genome_from_dict(a).joints
+        for how in ("graft", "crossover"):
+            child = genome_from_dict(locked.cross(a, b, rng, how))
+            assert (child.segments, child.joints) == body
+        grown = genome_from_dict(free.cross(a, b, rng, "graft"))
+        grew += len(grown.segments) > len(body[0])
+    assert grew > 0  # grafting does grow bodies where it is allowed

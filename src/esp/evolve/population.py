@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -78,8 +78,26 @@ class Variation:
         return _plain(genome_to_dict(g))
 
     def cross(self, a: dict, b: dict, rng: np.random.Generator, how: str) -> dict:
-        op = crossover if how == "crossover" else graft
-        child = op(_decode(a), _decode(b), rng)
+        """Crossover or graft, then mutation. A graft attaches new segments and joints, so
+        where the stage forbids body changes (the ESP method after its first skill) the
+        child is a mutant of `a` alone: a grown body would break every learned skill."""
+        parent = _decode(a)
+        perms = self.permissions
+        if how == "graft" and not perms.body:
+            child = parent
+        else:
+            op = crossover if how == "crossover" else graft
+            child = op(parent, _decode(b), rng)
+            # Crossover keeps a's graph and ids, so what the stage may not change is
+            # simply a's again.
+            if how == "crossover":
+                child = replace(
+                    child,
+                    segments=child.segments if perms.body else parent.segments,
+                    joints=child.joints if perms.body else parent.joints,
+                    muscles=child.muscles if perms.muscles else parent.muscles,
+                    photoreceptors=(child.photoreceptors if perms.photoreceptors
+                                    else parent.photoreceptors))
         g = mutate(child, rng, rates=self.rates, permissions=self.permissions,
                    limits=self.limits)
         return _plain(genome_to_dict(g))
