@@ -56,6 +56,10 @@ def test_a_run_learns_every_skill_in_order_and_records_each_stage(tmp_path):
             enc = store.champion(s["id"], "encapsulated")[1]
             assert not picked.genome["skills"] or len(picked.genome["skills"]) < \
                 len(enc.genome["skills"])
+            # What was selected is what is kept: the encapsulated creature, its sigma at
+            # 1, scores exactly what the stage's evolution measured (no latency, and the
+            # turns' pandemonium group was already in force while they were learned).
+            assert enc.fitness == picked.fitness
         assert len({s["settings"]["seed"] for s in stages}) == 3
 
 
@@ -97,3 +101,40 @@ def test_pick_ask_pauses_offers_candidates_and_goes_on_with_the_choice(tmp_path)
         assert store.champion(sid, "picked")[1].index == chosen["index"]
     second = run(folder, p)
     assert second.status == "paused" and second.waiting == "LEFT TURN"
+
+
+def test_a_skill_in_a_pandemonium_group_is_learned_with_the_group_in_force():
+    import dataclasses
+
+    import method_creatures as mc
+
+    from esp.brain.compile import compile_brain
+    from esp.genome.codec import genome_to_dict
+    from esp.genome.sync import phenotype_refs
+    from esp.genome.types import BrainNode
+    from esp.method.control import drive_nodes
+    from esp.method.encapsulate import encapsulate
+    from esp.method.runner import PandemoniumEvaluate, stage_evaluate
+    from esp.tasks.evaluate import EvalRequest, evaluate_genome
+
+    groups = (("LEFT TURN", "RIGHT TURN"),)
+    left = encapsulate(mc.with_muscles(3), "LEFT TURN", groups)
+    # A RIGHT TURN candidate that leans on its rival: it drives LEFT TURN's sigma fully.
+    one = BrainNode(id=left.next_id(), type="constant", params={"value": 1.0})
+    sigma = left.skills[0].sigma
+    brain = tuple(dataclasses.replace(n, inputs=(*n.inputs, one.id)) if n.id == sigma else n
+                  for n in left.brain) + (one,)
+    candidate = dataclasses.replace(left, brain=brain)
+    syllabus = load_syllabus("turns")
+    skill = next(k for k in syllabus.skills if k.name == "RIGHT TURN")
+    fn = stage_evaluate(skill, syllabus, ())
+    assert isinstance(fn, PandemoniumEvaluate)
+    request = EvalRequest(task="right_turn", params={"duration": 1.0, "settle": 0.2})
+    kept = encapsulate(candidate, "RIGHT TURN", groups)
+    assert compile_brain(kept, *phenotype_refs(kept)).n_groups == 1
+    # The stage scores the candidate exactly as the creature it would keep.
+    assert fn(genome_to_dict(candidate), request) == evaluate_genome(
+        kept, request, drive=drive_nodes(kept, {"RIGHT TURN": 1.0}))
+    # The first skill competes in no group and is evaluated as it is.
+    first = next(k for k in syllabus.skills if k.name == "FORWARD LOCOMOTION")
+    assert not isinstance(stage_evaluate(first, syllabus, ()), PandemoniumEvaluate)

@@ -115,6 +115,41 @@ class PluginEvaluate:
         return evaluate(genome_json, request)
 
 
+@dataclass(frozen=True)
+class PandemoniumEvaluate:
+    """Evaluation of a stage whose skill competes in a pandemonium group (paper 3.3): the
+    candidate is encapsulated first and evaluated with its sigma at 1, so the group is in
+    force while the skill is learned. What is selected is then exactly what is kept: a
+    skill that leans on a rival's sigma node (say RIGHT TURN driving LEFT TURN's) would
+    otherwise lose to that rival, and its behaviour, the moment it is encapsulated.
+    Picklable, like PluginEvaluate."""
+
+    skill: str
+    groups: tuple[tuple[str, ...], ...]
+    plugins: tuple[str, ...] = ()
+
+    def __call__(self, genome_json: dict, request: EvalRequest):
+        from esp.errors import EspError
+        from esp.method.control import drive_nodes
+        from esp.tasks.evaluate import Evaluation, evaluate_genome
+
+        load_plugins(self.plugins)
+        try:
+            genome = genome_from_dict(genome_json)
+        except EspError as err:
+            return Evaluation(0.0, f"invalid genome: {err}", {})
+        enc = encapsulate(genome, self.skill, self.groups)
+        return evaluate_genome(enc, request, drive=drive_nodes(enc, {self.skill: 1.0}))
+
+
+def stage_evaluate(skill: SkillSpec, syllabus: Syllabus, plugins: tuple[str, ...]):
+    """The evaluation function a stage's evolution uses (see PandemoniumEvaluate)."""
+    groups = tuple(tuple(g) for g in syllabus.pandemonium)
+    if any(skill.name in g for g in groups):
+        return PandemoniumEvaluate(skill.name, groups, tuple(plugins))
+    return PluginEvaluate(tuple(plugins)) if plugins else evaluate
+
+
 @dataclass(frozen=True, kw_only=True)
 class Outcome:
     """status: "finished" (final creature in RUN/final.json) or "paused" (waiting for
@@ -145,7 +180,6 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                  on_generation: Callable | None = None,
                  on_stage: Callable[[str, int], Any] | None = None) -> Outcome:
     """Run or continue every stage in order (module docstring)."""
-    evaluate_fn = PluginEvaluate(plan.plugins) if plan.plugins else evaluate
     syllabus = plan.syllabus
     seed_doc: dict | None = dict(plan.start) if plan.start is not None else None
     summary = []
@@ -160,7 +194,8 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             settings = stage_settings(plan, i, a)
             if on_stage is not None:
                 on_stage(stage_name(skill.name, a), settings.generations)
-            result = evolve(settings, executor=executor, evaluate_fn=evaluate_fn,
+            result = evolve(settings, executor=executor,
+                            evaluate_fn=stage_evaluate(skill, syllabus, plan.plugins),
                             store=store, stage=stage_name(skill.name, a),
                             variation=Variation(permissions=permissions(skill)),
                             seeds=[seed_doc] if seed_doc is not None else None,
