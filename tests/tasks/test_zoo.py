@@ -36,3 +36,19 @@ def test_the_evolved_walker_covers_a_body_length_per_second_over_ten_seconds():
     # Measured over 10 s after settling, its twins' travel already subtracted.
     assert figures["body_lengths_per_second"] >= 1.0
     assert ev.fitness == pytest.approx(meta("forward")["fitness"], rel=1e-9)
+
+
+@pytest.mark.parametrize("task,skill,check", [
+    ("forward", "FORWARD LOCOMOTION", lambda d: d["body_lengths_per_second"] >= 1.0),
+    ("left_turn", "LEFT TURN", lambda d: d["rotation"] > 3.14 and d["drift_body_lengths"] < 1),
+    ("right_turn", "RIGHT TURN", lambda d: d["rotation"] > 3.14 and d["drift_body_lengths"] < 1),
+])
+def test_the_turns_creature_does_each_skill_alone(task, skill, check):
+    # rotation is already signed for the task: positive is the asked-for direction.
+    from esp.method.control import evaluate_driven
+
+    genome = load_genome(ZOO / "turns.json")
+    ev = evaluate_driven(genome, EvalRequest(task=task), {skill: 1.0})
+    assert ev.failure is None
+    assert check(ev.details["scenarios"][0])
+    assert ev.fitness == pytest.approx(meta("turns")["skills"][skill]["fitness"], rel=1e-9)
