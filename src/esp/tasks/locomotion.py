@@ -31,8 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from esp.sim.world import Scene
-from esp.tasks.registry import Scenario, Task, register_task
+from esp.tasks.registry import Scenario, Task, flat_ground, register_task
 
 GRAVITY = 9.81
 
@@ -75,8 +74,7 @@ class ForwardLocomotion(Task):
     twins = ("slack", "statue")
 
     def scenarios(self, params: ForwardParams, rng: np.random.Generator):
-        return [Scenario(name="flat", scene=Scene(), duration=params.duration,
-                         settle=params.settle)]
+        return flat_ground(params)
 
     def needs_twins(self, params: ForwardParams, scenario: Scenario, result) -> bool:
         return horizontal_travel(result)[0] / scenario.duration >= params.step

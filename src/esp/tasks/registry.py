@@ -40,6 +40,13 @@ class Scenario:
     impact_ratio: float = 0.0
 
 
+def flat_ground(params) -> list[Scenario]:
+    """The one scenario of a task on empty flat ground: `params.duration` measured
+    seconds after `params.settle`."""
+    return [Scenario(name="flat", scene=Scene(), duration=params.duration,
+                     settle=params.settle)]
+
+
 class Task(ABC):
     """A fitness task. Subclasses set `name` and `Params` (a frozen kw_only dataclass
     whose fields, with units in its docstring, are the task's parameters)."""

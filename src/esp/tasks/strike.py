@@ -19,8 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from esp.sim.world import Scene
-from esp.tasks.registry import Scenario, Task, register_task
+from esp.tasks.registry import Scenario, Task, flat_ground, register_task
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -54,8 +53,7 @@ class Strike(Task):
     twins = ("slack", "statue")
 
     def scenarios(self, params: StrikeParams, rng: np.random.Generator):
-        return [Scenario(name="flat", scene=Scene(), duration=params.duration,
-                         settle=params.settle)]
+        return flat_ground(params)
 
     def score(self, params: StrikeParams, scenario: Scenario, result, built, twins=None):
         weight = body_weight(built)

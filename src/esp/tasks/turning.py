@@ -30,9 +30,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from esp.sim.world import Scene
 from esp.tasks.locomotion import horizontal_travel
-from esp.tasks.registry import Scenario, Task, register_task
+from esp.tasks.registry import Scenario, Task, flat_ground, register_task
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -98,8 +97,7 @@ class _Turn(Task):
     direction: float = 1.0
 
     def scenarios(self, params: TurnParams, rng: np.random.Generator):
-        return [Scenario(name="flat", scene=Scene(), duration=params.duration,
-                         settle=params.settle)]
+        return flat_ground(params)
 
     def score(self, params: TurnParams, scenario: Scenario, result, built, twins=None):
         rotation = self.direction * measured_rotation(result, scenario.settle)
