@@ -68,6 +68,9 @@ def _add_setting_flags(p: argparse.ArgumentParser) -> None:
 def build_parser() -> argparse.ArgumentParser:
     from esp.evolve.settings import EXECUTORS
 
+    # The core handlers first: command modules may wrap them (e.g. evolve --syllabus).
+    _COMMANDS.update({"evolve": cmd_evolve, "resume": cmd_resume, "show": cmd_show,
+                      "trace": cmd_trace, "export": cmd_export, "bench": cmd_bench})
     parser = _Parser(prog="esp", description="Evolved virtual creatures in MuJoCo.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
@@ -114,8 +117,6 @@ _COMMANDS: dict[str, Any] = {}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    _COMMANDS.update({"evolve": cmd_evolve, "resume": cmd_resume, "show": cmd_show,
-                      "trace": cmd_trace, "export": cmd_export, "bench": cmd_bench})
     args = build_parser().parse_args(argv)
     handler = _COMMANDS[args.command]
     try:
