@@ -75,6 +75,9 @@ def page(server):
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=BROWSER_ARGS)
         page = browser.new_page(viewport={"width": 1100, "height": 700})
+        # Patience, not a speed target: on a loaded 2-core machine the page and the
+        # server can take well over Playwright's default 30 s to answer.
+        page.set_default_timeout(120_000)
         page.goto(server["url"])
         yield page
         browser.close()
