@@ -134,6 +134,12 @@ def test_dragging_the_light_turns_the_creature_towards_it(page, artifacts):
 
 
 def test_brain_view_groups_the_skill_and_marks_locks(page, artifacts):
+    # Choose the creature again: the light dragged in the live test may have been
+    # dropped on another item of the list, which then became the selection.
+    page.get_by_role("button", name="Replay").click()
+    page.get_by_role("button", name="light_seeker.json").click()
+    page.wait_for_function("window.espViewer.trace && "
+                           "window.espViewer.trace.meta.skills.length > 0")
     page.get_by_role("button", name="Brain").click()
     assert page.locator("#brain .skill text").first.text_content() == "skill: seek_light"
     assert page.locator("#brain .node.locked").count() == 12
