@@ -60,7 +60,18 @@ def test_kill_at_a_named_point_then_resume_gives_the_uninterrupted_result(
     assert_same_as(reference, folder)
 
 
-def random_kills(tmp_path, reference, trials: int, seed: int) -> int:
+@pytest.fixture(scope="module")
+def two_worker_seconds(tmp_path_factory) -> float:
+    """Wall time of the uninterrupted run on two workers, measured on this machine now,
+    so random kill moments fall inside a run however fast or loaded the machine is."""
+    folder = tmp_path_factory.mktemp("timed") / "run"
+    start = time.monotonic()
+    done = run("evolve", "--out", folder, "--workers", 2, *ARGS)
+    assert done.returncode == 0, done.stderr
+    return time.monotonic() - start
+
+
+def random_kills(tmp_path, reference, run_seconds: float, trials: int, seed: int) -> int:
     """Each trial: a run on two worker processes killed at a random moment, its resume
     killed at another, then resumed to the end. Returns the kills that hit a live run."""
     rng = random.Random(seed)
@@ -70,7 +81,9 @@ def random_kills(tmp_path, reference, trials: int, seed: int) -> int:
         evolve_args = ["--workers", 2, *ARGS]
         command = ["evolve", "--out", folder, *evolve_args]
         for _ in range(2):
-            status, workers = kill_after(command, rng.uniform(0.0, 1.8))
+            # The first kill lands within the run's measured length; the resume's kill
+            # may miss a resume with little left to do, which is counted, not failed.
+            status, workers = kill_after(command, rng.uniform(0.05, 0.8) * run_seconds)
             if status is not None:
                 assert status == 0
                 break
@@ -88,13 +101,13 @@ def random_kills(tmp_path, reference, trials: int, seed: int) -> int:
 
 
 def test_kills_at_random_moments_then_resume_give_the_uninterrupted_result(
-        tmp_path, reference):
-    assert random_kills(tmp_path, reference, trials=4, seed=1) >= 4
+        tmp_path, reference, two_worker_seconds):
+    assert random_kills(tmp_path, reference, two_worker_seconds, trials=4, seed=1) >= 4
 
 
 @pytest.mark.slow
-def test_many_kills_at_random_moments_lose_nothing(tmp_path, reference):
-    assert random_kills(tmp_path, reference, trials=30, seed=7) >= 30
+def test_many_kills_at_random_moments_lose_nothing(tmp_path, reference, two_worker_seconds):
+    assert random_kills(tmp_path, reference, two_worker_seconds, trials=30, seed=7) >= 30
 
 
 def test_second_writer_is_refused_and_ctrl_c_says_how_to_resume(tmp_path):
