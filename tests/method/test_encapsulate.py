@@ -4,6 +4,8 @@ silences it, and no genome operator ever alters a locked part."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import method_creatures as mc
 import numpy as np
 import pytest
@@ -149,3 +151,24 @@ def test_no_operator_ever_alters_a_locked_part_of_an_encapsulated_genome(seed, o
             else:
                 assert now.get(key) == value, f"locked {key} changed"
     assert all(k.sigma in {n.id for n in child.brain} for k in g.skills)
+
+
+def test_a_stage_that_uses_a_skill_wires_new_nodes_into_its_sigma_node_more_often():
+    g = encapsulate(encapsulate(mc.with_muscles(3), "A"), "B")
+    sigma = {k.name: k.sigma for k in g.skills}
+    rates = MutationRates(parameter=0.0, flip=0.0, add_node=1.0, add_wire=1.0)
+    base = Permissions(body=False, muscles=False, photoreceptors=False)
+
+    def wired(perms, trials=300):
+        rng = np.random.default_rng(1)
+        count = {"A": 0, "B": 0}
+        for _ in range(trials):
+            child = {n.id: n for n in mutate(g, rng, rates, perms).brain}
+            for name in count:
+                count[name] += len(child[sigma[name]].inputs) > 0
+        return count
+
+    plain = wired(base)
+    focused = wired(dataclasses.replace(base, uses=("B",)))
+    assert focused["B"] > 2 * plain["B"]
+    assert focused["A"] <= plain["A"]  # the skill the stage does not use gets no more

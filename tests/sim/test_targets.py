@@ -17,7 +17,7 @@ from esp.brain.compile import compile_brain
 from esp.brain.nodes import default_params
 from esp.genome.sync import normalize
 from esp.genome.types import BrainNode, Genome, Joint, Muscle, Photoreceptor, Segment
-from esp.sim.rollout import RolloutConfig, rollout
+from esp.sim.rollout import RolloutConfig, impact_window_steps, rollout
 from esp.sim.world import SPIN_RATE, Light, Scene, Target
 
 FIELDS = ("times", "xpos", "xquat", "com", "controls", "receptor_signals", "outputs",
@@ -122,19 +122,29 @@ def test_native_matches_python_with_targets_lights_and_impacts(kind, position):
     assert np.array_equal(a.impact_com, b.impact_com) if a.impact_com is not None else True
 
 
-def test_an_impact_is_the_first_measured_step_whose_floor_force_reaches_the_threshold():
+def windowed(floor_total: np.ndarray, timestep: float) -> np.ndarray:
+    """Per step, the floor force averaged over the last IMPACT_WINDOW (zeros before 0)."""
+    w = impact_window_steps(timestep)
+    padded = np.concatenate([np.zeros(w - 1), floor_total])
+    return np.array([padded[i:i + w].sum() / w for i in range(len(floor_total))])
+
+
+def test_an_impact_is_the_first_measured_step_whose_averaged_floor_force_reaches_it():
     g = box()
     built, res = run(g, Scene(), record_every=1, settle=0.0, duration=0.5)
     weight = float(built.model.body_subtreemass[built.root_body]) * 9.81
+    mean = windowed(res.floor_total, res.timestep)
+    assert np.isclose(res.max_floor_force, mean.max())
+    # a one-step contact spike is not an impact: the raw peak is above the averaged one
+    assert res.floor_total.max() > res.max_floor_force
     # dropped from 2 cm it lands harder than its weight; measured from the first step
     _, hit = run(g, Scene(), record_every=1, settle=0.0, duration=0.5,
-                 impact_force=1.5 * weight)
+                 impact_force=1.2 * weight)
     assert hit.impact_step is not None
     frame = hit.impact_step  # record_every 1: frame f is step f
-    assert hit.floor_total[frame] >= 1.5 * weight
-    assert (hit.floor_total[:frame] < 1.5 * weight).all()
+    assert mean[frame] >= 1.2 * weight and (mean[:frame] < 1.2 * weight).all()
     assert np.allclose(hit.impact_com[:2], hit.com[frame][:2], atol=1e-3)
-    _, calm = run(g, Scene(), impact_force=5.0 * res.max_floor_force)
+    _, calm = run(g, Scene(), impact_force=1.01 * res.max_floor_force)
     assert calm.impact_step is None
 
 

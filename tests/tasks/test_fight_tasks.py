@@ -75,7 +75,7 @@ def test_fight_or_flight_runs_disc_and_stack_scenes_on_their_own_models():
 
 def test_striking_on_the_spot_earns_nothing_and_is_penalised_in_the_dark():
     ev = evaluate_genome(creatures.paddler(), EvalRequest(
-        task="attack", params={"duration": 2.0, "impact_ratio": 1.2}))
+        task="attack", params={"duration": 2.0, "impact_ratio": 1.05}))
     lit, dark = ev.details["scenarios"][:-1], ev.details["scenarios"][-1]
     assert all(s["impact"] for s in lit) and dark["impact"] is True
     assert all(s["impact_distance"] > 0.9 * s["start_distance"] for s in lit)

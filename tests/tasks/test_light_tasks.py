@@ -94,7 +94,8 @@ def test_turning_towards_the_light_is_the_wrong_way_for_turn_from_light():
 def test_a_flapping_paddle_strikes_the_ground_but_a_toppling_pole_does_not():
     flap = evaluate_genome(creatures.paddler(), EvalRequest(task="strike",
                                                             params={"duration": 2.0}))
-    assert flap.fitness > 0.05
+    # its paddle's blows (averaged over 50 ms) press a little over its weight
+    assert flap.fitness > 0.005
     fall = evaluate_genome(creatures.tall_pole(), EvalRequest(
         task="strike", params={"duration": 2.0, "settle": 0.0}))
     figures = fall.details["scenarios"][0]

@@ -73,6 +73,10 @@ class Permissions:
     body: bool = True
     muscles: bool = True
     photoreceptors: bool = True
+    # Skills the stage builds on (the syllabus's `uses`): half the new nodes and wires
+    # that join a node go into these skills' sigma nodes, so a stage starts switching
+    # its lower skills on early instead of wiring mostly into muscle sigma nodes.
+    uses: tuple[str, ...] = ()
 
 
 def locked_parts(g: Genome) -> dict[tuple[str, int], object]:
@@ -216,7 +220,7 @@ def op_add_node(g, rng, perms, limits):
     if rng.random() < 0.5:
         readers = [n for n in g.brain if not n.locked and n.id != nid
                    and _input_limit(n, limits) > 0]
-        target = _pick(rng, readers)
+        target = _pick(rng, _focus(g, rng, perms, readers))
         if target is not None:
             slot = int(rng.integers(_input_limit(target, limits)))
             ins = list(target.inputs)
@@ -237,9 +241,19 @@ def op_remove_node(g, rng, perms, limits):
     return replace(g, brain=tuple(n for n in g.brain if n.id != target.id))
 
 
+def _focus(g: Genome, rng, perms: Permissions, candidates: list) -> list:
+    """`candidates`, or half the time (when the stage uses skills) only the used skills'
+    sigma nodes among them (Permissions.uses)."""
+    if not perms.uses:
+        return candidates
+    sigmas = {k.sigma for k in g.skills if k.name in perms.uses}
+    used = [n for n in candidates if n.id in sigmas]
+    return used if used and rng.random() < 0.5 else candidates
+
+
 def op_add_wire(g, rng, perms, limits):
-    target = _pick(rng, [n for n in g.brain if not n.locked
-                         and len(n.inputs) < _input_limit(n, limits)])
+    target = _pick(rng, _focus(g, rng, perms, [n for n in g.brain if not n.locked
+                                               and len(n.inputs) < _input_limit(n, limits)]))
     if target is None:
         return None
     source = _pick(rng, [n.id for n in g.brain])

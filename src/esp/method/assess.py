@@ -22,7 +22,7 @@ from esp.genome.types import Genome
 from esp.method.control import evaluate_driven
 from esp.sim.world import Scene
 from esp.tasks.evaluate import EvalRequest
-from esp.tasks.fight import dark_scenario, target_scenario
+from esp.tasks.fight import FightParams, dark_scenario, target_scenario
 from esp.tasks.light import light_scenarios, moving_light
 from esp.tasks.registry import Scenario, get_task
 
@@ -39,6 +39,8 @@ def _reached(info, key, limit):
     value = info.get(key)
     return value is not None and value <= limit
 
+
+IMPACT = FightParams().impact_ratio  # body weights: ATTACK's "sufficiently strong"
 
 CRITERIA: dict[str, Criterion] = {
     "forward": Criterion(text="travels at least 1 body length per second",
@@ -58,8 +60,9 @@ CRITERIA: dict[str, Criterion] = {
     "move_to_light": Criterion(text="comes within one body length of the light",
                                test=lambda i: i["closest_body_lengths"] <= 1.0),
     "strike": Criterion(
-        text="a ground impact of at least 3 body weights, 1 more than its twins produce",
-        test=lambda i: i["peak_body_weights"] >= 3.0
+        text=f"a ground impact ATTACK counts: at least {IMPACT:g} body weights over 50 ms, "
+             "1 more than its twins produce",
+        test=lambda i: i["peak_body_weights"] >= IMPACT
         and i["peak_body_weights"] >= i["passive_body_weights"] + 1.0),
     "attack": Criterion(
         text="first strong impact within one body length of the target; none in the dark",

@@ -90,7 +90,7 @@ def stage_settings(plan: RunPlan, index: int, attempt: int) -> EvolutionSettings
 
 def permissions(skill: SkillSpec) -> Permissions:
     return Permissions(body=skill.allow.body, muscles=skill.allow.muscles,
-                       photoreceptors=skill.allow.photoreceptors)
+                       photoreceptors=skill.allow.photoreceptors, uses=tuple(skill.uses))
 
 
 def create_run(folder: str | Path, plan: RunPlan) -> RunStore:

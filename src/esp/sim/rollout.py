@@ -7,9 +7,11 @@ Per physics step n (brain time n * timestep), in this order:
 4. `mj_step2`: forces and integration;
 5. creature-floor and creature-target normal contact forces (the first step each target is
    touched; touching a dangerous target ends the rollout as `destroyed_step`, which is
-   not a failure); after `settle` s: the first step whose floor force reaches
-   `impact_force` (N) and the centre of mass then; muscle work
-   sum |actuator force * tendon velocity| * dt, top segment speed, top floor force; the
+   not a failure); the floor force averaged over the last IMPACT_WINDOW s (a ground
+   impact is an impulse: a one-step contact spike of a walking gait is not one); after
+   `settle` s: the first step whose averaged floor force reaches `impact_force` (N) and
+   the centre of mass then; muscle work sum |actuator force * tendon velocity| * dt,
+   top segment speed, top averaged floor force; the
    creature's centre of mass when measurement starts is `settled_com`;
 6. every `record_every` steps a frame (state of step 1, signals and outputs of step 3);
 7. a non-finite qpos/qvel or any MuJoCo warning ends the rollout.
@@ -124,14 +126,22 @@ def model_index(built) -> ModelIndex:
                           built.physics)
 
 
+# Seconds over which the creature-floor force is averaged for peaks and ground impacts.
+IMPACT_WINDOW = 0.05
+
+
+def impact_window_steps(dt: float) -> int:
+    return max(1, int(round(IMPACT_WINDOW / dt)))
+
+
 @dataclass(frozen=True, kw_only=True)
 class RolloutConfig:
     """duration: measured time in s after settling; settle: s the brain and physics run
     before measurement starts; record_every: steps between frames; drive: brain node id
     -> value held every step (e.g. a skill's sigma node); light_paths: per light, None or
     (t, position) waypoints linearly interpolated in brain time (held beyond the ends);
-    impact_force: N, a measured step whose creature-floor force reaches it is a ground
-    impact (`impact_step`); 0 records none."""
+    impact_force: N, a measured step whose averaged creature-floor force reaches it is a
+    ground impact (`impact_step`); 0 records none."""
 
     duration: float
     settle: float = 0.5
@@ -162,7 +172,7 @@ class RolloutResult:
     target_touch: np.ndarray  # [T] first step the creature touched each target, -1 never
     muscle_work: float  # J, summed after settling
     max_speed: float  # m/s, fastest segment after settling
-    max_floor_force: float  # N, largest creature-floor normal force after settling
+    max_floor_force: float  # N, largest IMPACT_WINDOW-averaged floor force after settling
     settled_com: np.ndarray  # [3] centre of mass when measurement started
     steps: int  # physics steps completed
     timestep: float
@@ -237,7 +247,8 @@ def rollout(
     settle_steps = int(round(config.settle / dt))
     total = settle_steps + int(round(config.duration / dt))
     state = loop_py.LoopState(index, brain, [lt.strength for lt in lights], overrides,
-                              settle_steps, config.record_every, total, config.impact_force)
+                              settle_steps, config.record_every, total, config.impact_force,
+                              impact_window_steps(dt))
     paths = config.light_paths or ()
     run = loop_py.resolve_backend(backend)
     chunk = max(1, int(round(CHUNK_SECONDS / dt))) if any(p for p in paths) else total

@@ -9,7 +9,8 @@ radius).
 ATTACK (4 directions: ATTACK_ANGLES; a vulnerable disc `distance` away): "distance from
 the target when the first sufficiently strong ground impact occurs (with a penalty for
 producing such an impact when the scene contains no light)". An impact is the first
-measured physics step whose floor force reaches `impact_ratio` W (the STRIKE skill).
+measured physics step whose floor force, averaged over 50 ms (esp.sim.rollout), reaches
+`impact_ratio` W: the blow of a full-marks STRIKE, above what walking gaits press.
     score    = clip(1 - d_impact / d0, 0, 1)     0 without an impact; d0 at the start
     passive  a scenario scores 0 if the slack twin (muscles off) reaches such an impact
              after settling: then the body's own fall makes it
@@ -59,7 +60,7 @@ class FightParams:
     duration: float = 12.0
     settle: float = 1.0
     distance: float = 2.5
-    impact_ratio: float = 3.0
+    impact_ratio: float = 5.0
     dark_penalty: float = 0.5
     full_gain: float = 2.0
     early: float = 2.0

@@ -2,15 +2,20 @@
 paper's creature jumps), new muscles allowed.
 
 Measured from contact forces: the rollout records the largest creature-floor normal
-force of any physics step after settling (`RolloutResult.max_floor_force`, N). A
-creature resting on the floor presses with its weight W = m g, so the strike is the
-peak in body weights beyond that, less what its twins (esp.tasks.twins: muscles slack,
-muscles held at their mean) produce by falling, toppling or bouncing:
+force after settling, averaged over esp.sim.rollout.IMPACT_WINDOW (50 ms), so what
+counts is the impulse of a blow, not the one-step contact spikes a walking gait makes
+(`RolloutResult.max_floor_force`, N). A creature resting on the floor presses with its
+weight W = m g, so the strike is the peak in body weights beyond that, less what its
+twins (esp.tasks.twins: muscles slack, muscles held at their mean) produce by falling,
+toppling or bouncing:
     peak     = max floor force / W
     passive  = max(1, peak of each twin)
     fitness  = clip((peak - passive) / full_strike, 0, 1)
 so standing still scores 0, and a blow `full_strike` body weights beyond anything the
-body does without working its muscles scores 1.
+body does without working its muscles scores 1. Full marks (1 + 4 = 5 W for a body
+that falls no harder than it weighs) meet ATTACK's impact level (esp.tasks.fight,
+impact_ratio 5): a creature that masters STRIKE has the blow ATTACK asks for, one a
+paddling gait (measured: 2.4 to 3.8 W) does not deliver by accident.
 """
 
 from __future__ import annotations

@@ -65,7 +65,7 @@ class LoopStruct(ctypes.Structure):
         ("n_targets", _I), ("geom_target", _P), ("target_lethal", _P), ("target_force", _P),
         ("target_touch", _P), ("rec_target", _P), ("impact_force", _D),
         ("n_immediate", _I), ("immediate_rows", _P), ("immediate_after", _P),
-        ("immediate_groups", _P),
+        ("immediate_groups", _P), ("impact_window", _I), ("floor_ring", _P),
     ]
 
 

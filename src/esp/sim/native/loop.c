@@ -104,6 +104,10 @@ typedef struct {
   const int* immediate_rows;     /* [m] */
   const int* immediate_after;    /* [m + 2] */
   const int* immediate_groups;
+  /* floor force averaged over the last impact_window steps (floor_ring[n % window]):
+     peaks and impacts are measured on it, so a one-step contact spike is no impact */
+  int impact_window;
+  double* floor_ring;            /* [impact_window] */
 } esp_loop;
 
 static double clip01(double v) {
@@ -315,14 +319,18 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
       L->floor_seg[seg] += f[0];
       floor_total += f[0];
     }
+    L->floor_ring[n % L->impact_window] = floor_total;
+    double floor_mean = 0.0;
+    for (int k = 0; k < L->impact_window; k++) floor_mean += L->floor_ring[k];
+    floor_mean = floor_mean / L->impact_window;
     if (n >= L->measure_from) {
       double work = 0.0;
       for (int j = 0; j < L->n_muscles; j++)
         work += fabs(d->actuator_force[L->muscle_actuator[j]] * d->ten_velocity[L->muscle_tendon[j]]) * dt;
       L->acc[ACC_WORK] += work;
       if (top > L->acc[ACC_MAXSPEED]) L->acc[ACC_MAXSPEED] = top;
-      if (floor_total > L->acc[ACC_MAXFLOOR]) L->acc[ACC_MAXFLOOR] = floor_total;
-      if (L->impact_force > 0.0 && L->ist[IST_IMPACT] < 0 && floor_total >= L->impact_force) {
+      if (floor_mean > L->acc[ACC_MAXFLOOR]) L->acc[ACC_MAXFLOOR] = floor_mean;
+      if (L->impact_force > 0.0 && L->ist[IST_IMPACT] < 0 && floor_mean >= L->impact_force) {
         const mjtNum* c = d->subtree_com + 3 * L->segment_body[0];
         L->ist[IST_IMPACT] = n;
         L->acc[ACC_IMPACTX] = c[0]; L->acc[ACC_IMPACTY] = c[1]; L->acc[ACC_IMPACTZ] = c[2];

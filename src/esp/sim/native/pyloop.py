@@ -40,7 +40,7 @@ class LoopState:
 
     def __init__(self, index, spec: BrainSpec, strengths: Sequence[float],
                  overrides: dict[int, float], measure_from: int, record_every: int,
-                 total_steps: int, impact_force: float = 0.0):
+                 total_steps: int, impact_force: float = 0.0, impact_window: int = 1):
         m = index.model
         self.index, self.spec = index, spec
         self.measure_from, self.record_every = measure_from, max(1, int(record_every))
@@ -64,6 +64,8 @@ class LoopState:
         self.floor_seg = np.zeros(max(1, ns))
         nt = len(index.target_lethal)
         self.n_targets, self.impact_force = nt, float(impact_force)
+        self.impact_window = max(1, int(impact_window))
+        self.floor_ring = np.zeros(self.impact_window)
         self.geom_target = _i32(index.geom_target if nt else np.full(1, -1))
         self.target_lethal = _i32(index.target_lethal if nt else np.zeros(1))
         self.target_force = np.zeros(max(1, nt))
@@ -119,7 +121,8 @@ class LoopState:
         for name in ("out", "prev", "dprev", "delay_buf", "delay_pos", "delay_count",
                      "winners", "override_row", "override_value", "body_segment",
                      "muscle_signal", "receptor_signal", "ctrl", "floor_seg", "acc", "ist",
-                     "geom_target", "target_lethal", "target_force", "target_touch"):
+                     "geom_target", "target_lethal", "target_force", "target_touch",
+                     "floor_ring"):
             ptr[name] = getattr(self, name).ctypes.data
         ptr["light_strength"] = self.strengths.ctypes.data
         for name, arr in self.rec.items():
@@ -132,7 +135,7 @@ class LoopState:
             speed_cap=ix.speed_cap, measure_from=self.measure_from,
             record_every=self.record_every, max_frames=self.max_frames,
             n_targets=self.n_targets, impact_force=self.impact_force,
-            n_immediate=len(s.immediate_rows),
+            n_immediate=len(s.immediate_rows), impact_window=self.impact_window,
             **ptr,
         )
 
@@ -196,6 +199,17 @@ def _floor_forces(state: LoopState, m, d, n: int, f6: np.ndarray) -> tuple[float
     return total, destroyed
 
 
+def _windowed(state: LoopState, n: int, floor_total: float) -> float:
+    """Floor force averaged over the last `impact_window` steps (summed in slot order,
+    like loop.c, so both backends agree to the bit)."""
+    ring = state.floor_ring
+    ring[n % state.impact_window] = floor_total
+    total = 0.0
+    for k in range(state.impact_window):
+        total += float(ring[k])
+    return total / state.impact_window
+
+
 def _record(state: LoopState, d, now: float, floor_total: float) -> None:
     f = int(state.ist[IST_FRAMES])
     state.ist[IST_FRAMES] += 1
@@ -250,6 +264,7 @@ def python_steps(state: LoopState, m: mujoco.MjModel, d: mujoco.MjData, n0: int,
         now = float(d.time)
         mujoco.mj_step2(m, d)
         floor_total, destroyed = _floor_forces(state, m, d, n, f6)
+        floor_mean = _windowed(state, n, floor_total)
         if n >= state.measure_from:
             work = 0.0
             for j in range(nm):
@@ -258,10 +273,10 @@ def python_steps(state: LoopState, m: mujoco.MjModel, d: mujoco.MjData, n0: int,
             state.acc[ACC_WORK] += work
             if top > state.acc[ACC_MAXSPEED]:
                 state.acc[ACC_MAXSPEED] = top
-            if floor_total > state.acc[ACC_MAXFLOOR]:
-                state.acc[ACC_MAXFLOOR] = floor_total
+            if floor_mean > state.acc[ACC_MAXFLOOR]:
+                state.acc[ACC_MAXFLOOR] = floor_mean
             if (state.impact_force > 0.0 and state.ist[IST_IMPACT] < 0
-                    and floor_total >= state.impact_force):
+                    and floor_mean >= state.impact_force):
                 state.ist[IST_IMPACT] = n
                 state.acc[ACC_IMPACT : ACC_IMPACT + 3] = d.subtree_com[ix.segment_bodies[0]]
         if n == state.measure_from:
