@@ -109,3 +109,52 @@ def test_start_without_a_syllabus_is_refused(tmp_path, capsys):
                  "--out", str(tmp_path / "run")]) == 2
     assert "start" in capsys.readouterr().err
     assert not (tmp_path / "run").exists()
+
+
+THREE = """
+[[skill]]
+name = "FORWARD LOCOMOTION"
+task = "forward"
+[[skill]]
+name = "{second}"
+task = "left_turn"
+[[skill]]
+name = "{third}"
+task = "right_turn"
+"""
+
+
+def test_a_start_creature_that_knows_the_first_skills_skips_their_stages(finished, tmp_path):
+    syllabus = tmp_path / "four.toml"
+    syllabus.write_text(THREE.format(second="LEFT TURN", third="RIGHT TURN") + """
+[[skill]]
+name = "TURN TO LIGHT"
+task = "turn_to_light"
+uses = ["LEFT TURN", "RIGHT TURN"]
+""")
+    out = tmp_path / "run"
+    assert main(["evolve", "--syllabus", str(syllabus), "--start",
+                 str(finished / "final.json"), "--out", str(out), *TINY]) == 0
+    import sqlite3
+
+    con = sqlite3.connect(out / "run.db")
+    stages = [name for (name,) in con.execute("select name from stages order by id")]
+    con.close()
+    assert stages == ["TURN TO LIGHT"]
+    known = json.loads((finished / "final.json").read_text())["skills"]
+    final = json.loads((out / "final.json").read_text())["skills"]
+    assert final[:3] == known and final[3]["name"] == "TURN TO LIGHT"
+
+
+@pytest.mark.parametrize("second, third, says", [
+    ("RIGHT TURN", "LEFT TURN", "learned its first skills, in order"),
+    ("LEFT TURN", "RIGHT TURN", "already knows every skill")])
+def test_a_start_creature_whose_skills_do_not_lead_the_syllabus_is_refused(
+        finished, tmp_path, capsys, second, third, says):
+    syllabus = tmp_path / "three.toml"
+    syllabus.write_text(THREE.format(second=second, third=third))
+    out = tmp_path / "run"
+    assert main(["evolve", "--syllabus", str(syllabus), "--start",
+                 str(finished / "final.json"), "--out", str(out), *TINY]) == 2
+    assert says in capsys.readouterr().err
+    assert not out.exists()

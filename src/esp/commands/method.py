@@ -56,7 +56,8 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    help="candidates offered per stage with --pick ask")
     p.add_argument("--start", type=Path, metavar="GENOME",
                    help="syllabus runs: the first stage evolves from this creature (paper "
-                   "4.1: a chosen FORWARD LOCOMOTION result) instead of random ones")
+                   "4.1: a chosen FORWARD LOCOMOTION result) instead of random ones; the "
+                   "stages of skills it already has (e.g. zoo/turns.json) are skipped")
     p.add_argument("--plugin", action="append", default=[], metavar="MODULE",
                    help="import a module that registers tasks (repeatable)")
     p = sub.choices["trace"]

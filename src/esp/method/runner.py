@@ -49,7 +49,9 @@ class RunPlan:
     """Everything a syllabus run needs, saved as the run's settings so `esp resume` needs
     nothing else. base: settings under the syllabus (a --settings file); overrides:
     command-line settings over every stage; candidates: how many to offer with pick ask;
-    start: a genome document the first stage evolves from, instead of random creatures."""
+    start: a genome document the first stage evolves from, instead of random creatures; if
+    it already has encapsulated skills (the syllabus's first ones), those stages are
+    skipped and the run goes on from the next."""
 
     syllabus: Syllabus
     base: Mapping[str, Any] = field(default_factory=dict)
@@ -93,11 +95,28 @@ def permissions(skill: SkillSpec) -> Permissions:
                        photoreceptors=skill.allow.photoreceptors, uses=tuple(skill.uses))
 
 
+def known_skills(plan: RunPlan) -> tuple[str, ...]:
+    """The syllabus skills the start creature already has, which the run takes as learned
+    (RunError unless they are the syllabus's first ones, in order). Skills of other names
+    stay in the creature as they are, like any locked part."""
+    if plan.start is None:
+        return ()
+    order = tuple(k.name for k in plan.syllabus.skills)
+    have = tuple(k["name"] for k in plan.start.get("skills", ()) if k["name"] in order)
+    if have != order[:len(have)]:
+        raise RunError(f"the start creature knows {', '.join(have)}; a syllabus run can "
+                       f"only start from a creature that learned its first skills, in "
+                       f"order ({', '.join(order[:max(1, len(have))])})")
+    return have
+
+
 def create_run(folder: str | Path, plan: RunPlan) -> RunStore:
     """A new syllabus run; every stage's settings are resolved first, so a bad value
     leaves nothing on disk."""
     if plan.pick not in PICKS:
         raise RunError(f"pick must be one of {', '.join(PICKS)}")
+    if len(known_skills(plan)) == len(plan.syllabus.skills):
+        raise RunError("the start creature already knows every skill of the syllabus")
     for i in range(len(plan.syllabus.skills)):
         stage_settings(plan, i, 1)
     return RunStore.create(folder, plan_to_dict(plan), kind=KIND)
@@ -183,7 +202,10 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
     syllabus = plan.syllabus
     seed_doc: dict | None = dict(plan.start) if plan.start is not None else None
     summary = []
+    given = known_skills(plan)
     for i, skill in enumerate(syllabus.skills):
+        if skill.name in given:
+            continue  # learned before this run: the start creature has it encapsulated
         done = _encapsulated(store, skill)
         if done is not None:
             seed_doc = done.genome
