@@ -158,3 +158,33 @@ def test_a_start_creature_whose_skills_do_not_lead_the_syllabus_is_refused(
                  str(finished / "final.json"), "--out", str(out), *TINY]) == 2
     assert says in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_collect_writes_each_stage_champion_the_final_creature_and_their_assessment(
+        finished, tmp_path, capsys):
+    out = tmp_path / "zoo" / "turns"
+    assert main(["collect", str(finished), "--out", str(out)]) == 0
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["01-forward-locomotion.json", "02-left-turn.json", "03-right-turn.json",
+                     "README.md", "assess.json", "final.json"]
+    assert (out / "final.json").read_text() == (finished / "final.json").read_text()
+    second = json.loads((out / "02-left-turn.json").read_text())
+    assert [k["name"] for k in second["skills"]] == ["FORWARD LOCOMOTION", "LEFT TURN"]
+    report = json.loads((out / "assess.json").read_text())
+    own = [s["assessment"]["skill"] for s in report["stages"]]
+    assert own == ["FORWARD LOCOMOTION", "LEFT TURN", "RIGHT TURN"]
+    # a skill behaves alike in its stage's champion and in the final creature
+    final = {s["skill"]: s for s in report["final"]["skills"]}
+    for s in report["stages"]:
+        assert s["assessment"]["results"] == final[s["skill"]]["results"]
+    assert "| 2 [02-left-turn.json](02-left-turn.json) | LEFT TURN |" in (
+        out / "README.md").read_text()
+
+
+def test_collect_refuses_a_run_that_has_not_finished(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["evolve", "--syllabus", "turns", "--out", str(out), *TINY,
+                 "--pick", "ask"]) == 0
+    assert main(["collect", str(out), "--out", str(tmp_path / "zoo")]) == 2
+    assert "final.json" in capsys.readouterr().err
+    assert not (tmp_path / "zoo").exists()

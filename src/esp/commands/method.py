@@ -90,6 +90,12 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    metavar="KEY=VALUE", help="task parameter for every skill, e.g. duration")
     p.add_argument("--plugin", action="append", default=[], metavar="MODULE")
     handlers["assess"] = cmd_assess
+    p = sub.add_parser("collect", help="write a finished syllabus run's stage champions, "
+                       "final creature and assessment to a folder (for zoo/)")
+    p.add_argument("run", type=Path)
+    p.add_argument("--out", type=Path, required=True, help="folder to write")
+    p.add_argument("--seed", type=int, default=1, help="assessment seed (angle jitter)")
+    handlers["collect"] = cmd_collect
 
     core_evolve, core_resume, core_trace = (handlers["evolve"], handlers["resume"],
                                             handlers["trace"])
@@ -337,4 +343,13 @@ def cmd_assess(args: argparse.Namespace) -> int:
         tmp.write_text(json.dumps(report, indent=1, allow_nan=False))
         tmp.replace(args.json)
         print(f"report written to {args.json}")
+    return 0
+
+
+def cmd_collect(args: argparse.Namespace) -> int:
+    from esp.method.collect import collect
+
+    report = collect(args.run, args.out, seed=args.seed)
+    print(f"{len(report['stages'])} stage champions, final.json, assess.json and README.md "
+          f"written to {args.out}")
     return 0

@@ -1,0 +1,105 @@
+"""Collect a finished syllabus run for the zoo: every stage's champion as it went on
+(encapsulated), the final creature, and their held-out assessment (esp.method.assess).
+
+`esp collect RUN --out DIR` writes
+    DIR/NN-skill.json   the encapsulated champion of stage NN (knows skills 1..NN)
+    DIR/final.json      the final creature (the last stage's champion)
+    DIR/assess.json     the assessment of each champion's own skill and of the final
+                        creature's every skill
+    DIR/README.md       the run, its wall time, a per-stage table and the assessment
+Small files only: no database, no traces. A champion's own skill and the same skill in
+the final creature behave identically (later skills are silent with their sigma nodes
+at 0), so the per-stage rows and the final table agree; both are written so each file
+carries its own figures.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from esp.errors import InputError, RunError
+from esp.genome.codec import genome_from_dict, save_genome
+from esp.method.assess import assess, table
+from esp.method.runner import KIND, plan_from_dict, slug, stage_name, stage_settings
+from esp.store.db import RunStore
+
+
+def stage_records(store: RunStore, plan) -> list[dict]:
+    """Per skill: the attempts run, the generations of each, the training best, the
+    encapsulated champion (genome and fitness with its sigma at 1)."""
+    rows = {s["name"]: s["id"] for s in store.stages()}
+    out = []
+    for i, skill in enumerate(plan.syllabus.skills):
+        attempts = []
+        for a in range(1, skill.attempts + 1):
+            sid = rows.get(stage_name(skill.name, a))
+            if sid is None:
+                continue
+            gens = store.generations(sid)
+            attempts.append({"stage": stage_name(skill.name, a), "generations": len(gens),
+                             "best": max((g.best for g in gens), default=0.0),
+                             "seconds": sum(g.wall_time for g in gens), "id": sid})
+        chosen = next((a for a in attempts if store.champion(a["id"], "encapsulated")),
+                      None)
+        if chosen is None:
+            raise RunError(f"{store.folder}: stage {skill.name!r} has no encapsulated "
+                           "champion yet (esp resume the run first)")
+        _, row = store.champion(chosen["id"], "encapsulated")
+        out.append({"skill": skill.name, "task": skill.task, "params": dict(skill.params),
+                    "target": stage_settings(plan, i, 1).target_fitness,
+                    "attempts": attempts,
+                    "chosen": chosen["stage"], "fitness": row.fitness, "genome": row.genome})
+    return out
+
+
+def collect(folder: Path, out: Path, seed: int = 1) -> dict:
+    """Write the zoo entry of a finished syllabus run (module docstring); returns the
+    report written to assess.json."""
+    with RunStore.open(folder, write=False) as store:
+        if store.kind() != KIND:
+            raise RunError(f"{folder}: not a syllabus run")
+        plan = plan_from_dict(store.settings(), str(folder / "run.db"))
+        if not (folder / "final.json").exists():
+            raise InputError(str(folder), "final.json", "the run has not finished its "
+                             "syllabus yet (esp resume it first)")
+        records = stage_records(store, plan)
+    known = {k.name: (k.task, dict(k.params)) for k in plan.syllabus.skills}
+    out.mkdir(parents=True, exist_ok=True)
+    stages = []
+    for n, rec in enumerate(records, 1):
+        genome = genome_from_dict(rec["genome"], f"{folder} stage {rec['skill']!r}")
+        name = f"{n:02d}-{slug(rec['skill'])}.json"
+        save_genome(genome, out / name)
+        own = assess(genome, {rec["skill"]: known[rec["skill"]]}, seed=seed)["skills"][0]
+        stages.append({k: v for k, v in rec.items() if k != "genome"} | {
+            "file": name, "assessment": own})
+    final = genome_from_dict(records[-1]["genome"], str(folder))
+    save_genome(final, out / "final.json")
+    report = {"run": str(folder), "seed": seed, "plan": {
+        "syllabus": plan.syllabus.name, "overrides": dict(plan.overrides)},
+        "stages": stages, "final": assess(final, known, seed=seed)}
+    (out / "assess.json").write_text(json.dumps(report, indent=1, allow_nan=False))
+    (out / "README.md").write_text(readme(report))
+    return report
+
+
+def readme(report: dict) -> str:
+    seconds = sum(a["seconds"] for s in report["stages"] for a in s["attempts"])
+    lines = [f"# {report['plan']['syllabus']} run {report['run']}", "",
+             f"Settings over the syllabus: {json.dumps(report['plan']['overrides'])}; "
+             f"evaluation time {seconds / 60:.1f} minutes (sum of generation wall times). "
+             f"Assessment seed {report['seed']}.", "",
+             "| stage | skill | attempts (generations) | training best | encapsulated | "
+             "target | held-out success | mean score |", "|---|---|---|---|---|---|---|---|"]
+    for n, s in enumerate(report["stages"], 1):
+        a = s["assessment"]
+        runs = " + ".join(str(x["generations"]) for x in s["attempts"])
+        best = max(x["best"] for x in s["attempts"])
+        target = "-" if s["target"] is None else f"{s['target']:g}"
+        lines.append(f"| {n} [{s['file']}]({s['file']}) | {s['skill']} | "
+                     f"{len(s['attempts'])} ({runs}) | {best:.3f} | {s['fitness']:.3f} | "
+                     f"{target} | {a['successes']}/{a['trials']} | {a['mean_score']:.3f} |")
+    lines += ["", "Held-out assessment of the final creature (`esp assess`):", "", "```",
+              table(report["final"]), "```", ""]
+    return "\n".join(lines)
