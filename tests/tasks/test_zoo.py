@@ -52,3 +52,28 @@ def test_the_turns_creature_does_each_skill_alone(task, skill, check):
     assert ev.failure is None
     assert check(ev.details["scenarios"][0])
     assert ev.fitness == pytest.approx(meta("turns")["skills"][skill]["fitness"], rel=1e-9)
+
+
+COLLECTED = sorted(p.parent for p in ZOO.glob("*/assess.json"))
+
+
+@pytest.mark.parametrize("folder", COLLECTED, ids=lambda p: p.name)
+def test_a_collected_run_still_scores_and_assesses_as_recorded(folder):
+    # Written by `esp collect`: each stage champion knows the skills up to its own, and
+    # today's code gives its recorded encapsulated fitness and held-out successes.
+    from esp.method.assess import assess_skill
+    from esp.method.control import evaluate_driven
+
+    report = json.loads((folder / "assess.json").read_text())
+    names = [s["skill"] for s in report["stages"]]
+    for n, stage in enumerate(report["stages"], 1):
+        genome = load_genome(folder / stage["file"])
+        assert [k.name for k in genome.skills] == names[:n]
+    last = report["stages"][-1]
+    final = load_genome(folder / "final.json")
+    assert final == load_genome(folder / last["file"])
+    ev = evaluate_driven(final, EvalRequest(task=last["task"], params=last["params"]),
+                         {last["skill"]: 1.0})
+    assert ev.fitness == pytest.approx(last["fitness"], rel=1e-9)
+    again = assess_skill(final, last["skill"], last["task"], last["params"], report["seed"])
+    assert again["results"] == last["assessment"]["results"]
