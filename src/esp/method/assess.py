@@ -91,12 +91,16 @@ def _jitter(rng: np.random.Generator, angles, spread: float = 5.0) -> list[float
     return [round(float(a + rng.uniform(-spread, spread)), 1) for a in angles]
 
 
+# Floors the body skills never trained on (training: friction 1), slipperier and grippier.
+HELD_OUT_FRICTIONS = (0.6, 0.8, 1.25, 1.5)
+
+
 def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
     """Scenarios of `task` that its training never ran (docs/assess.md lists them)."""
     rng = np.random.default_rng(np.random.SeedSequence([seed, 0xA55E55]))
     sc: list[Scenario] = []
     if task in ("forward", "left_turn", "right_turn", "strike"):
-        for friction in (0.7, 1.4):
+        for friction in HELD_OUT_FRICTIONS:
             sc.append(Scenario(name=f"floor friction {friction:g}",
                                scene=Scene(floor_friction=friction),
                                duration=params.duration, settle=params.settle))
