@@ -12,10 +12,11 @@ toppling or bouncing:
     passive  = max(1, peak of each twin)
     fitness  = clip((peak - passive) / full_strike, 0, 1)
 so standing still scores 0, and a blow `full_strike` body weights beyond anything the
-body does without working its muscles scores 1. Full marks (1 + 4 = 5 W for a body
+body does without working its muscles scores 1. Full marks (1 + 3 = 4 W for a body
 that falls no harder than it weighs) meet ATTACK's impact level (esp.tasks.fight,
-impact_ratio 5): a creature that masters STRIKE has the blow ATTACK asks for, one a
-paddling gait (measured: 2.4 to 3.8 W) does not deliver by accident.
+impact_ratio 4): a creature that masters STRIKE has the blow ATTACK asks for. Walking
+gaits measured on evolved creatures press 1.5 to 4.5 W over 50 ms (most under 4), and
+their STRIKE skills 4.2 to 4.6 W, so 4 W is where a blow and a step part.
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ class StrikeParams:
 
     duration: float = 5.0
     settle: float = 1.0
-    full_strike: float = 4.0
+    full_strike: float = 3.0
 
 
 def body_weight(built) -> float:
