@@ -78,6 +78,15 @@ def test_target_fitness_stops_the_stage_early(tmp_path):
         assert store.stages()[0]["finished"]
 
 
+def test_a_target_met_while_shaping_eases_the_task_does_not_end_the_stage(tmp_path):
+    shaped = EvolutionSettings(**{**SETTINGS.__dict__, "target_fitness": 0.0, "shaping": (
+        ShapingStage(from_generation=2, params={"duration": 0.6}),)})
+    result = run_into(tmp_path / "run", SerialExecutor(), shaped)
+    # every generation meets 0.0; the first under the final parameters is generation 2
+    assert result.reached_target and len(result.history) == 3
+    assert result.history[-1].task_params["duration"] == 0.6
+
+
 def test_seed_genomes_start_generation_zero():
     seed = Variation().random(np.random.default_rng(11))
     settings = EvolutionSettings(**{**SETTINGS.__dict__, "generations": 1})

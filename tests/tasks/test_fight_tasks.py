@@ -3,6 +3,8 @@ dark-scene penalty, destruction by the dangerous stack, and one model per scene 
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import creatures
 import pytest
 
@@ -80,3 +82,19 @@ def test_striking_on_the_spot_earns_nothing_and_is_penalised_in_the_dark():
     assert all(s["impact"] for s in lit) and dark["impact"] is True
     assert all(s["impact_distance"] > 0.9 * s["start_distance"] for s in lit)
     assert dark["score"] == -0.5 and ev.fitness == 0.0
+
+
+def test_approach_credit_shapes_attack_by_paying_for_coming_closer_without_a_strike():
+    from esp.genome.codec import load_genome
+
+    seeker = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "light_seeker.json")
+    front = [target_scenario(FightParams(duration=6.0), "disc", 0.0, distance=1.5)]
+    # an impact level no gait reaches: no strike, so the paper's score is 0
+    params = {"duration": 6.0, "impact_ratio": 50.0}
+    plain = evaluate_genome(seeker, EvalRequest(task="attack", params=params),
+                            scenarios=front)
+    shaped = evaluate_genome(seeker, EvalRequest(task="attack", params={
+        **params, "approach_credit": 0.5}), scenarios=front)
+    (figures,) = shaped.details["scenarios"]
+    assert plain.details["scenarios"][0]["score"] == 0.0 and figures["impact"] is False
+    assert 0.0 < figures["score"] <= 0.5

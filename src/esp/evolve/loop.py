@@ -161,8 +161,14 @@ def _check_same_settings(store: RunStore, stage: str, settings: EvolutionSetting
 
 
 def _reached(settings: EvolutionSettings, history: Sequence[GenerationRow]) -> bool:
+    """The target counts only under the task's final parameters: a fitness earned while
+    shaping eases the task is not the task's."""
     target = settings.target_fitness
-    return target is not None and bool(history) and history[-1].best >= target
+    if target is None or not history:
+        return False
+    final = settings.params_at(max([settings.generations, *(
+        s.from_generation for s in settings.shaping)]))
+    return _key(history[-1].task_params) == _key(final) and history[-1].best >= target
 
 
 def _stats(generation: int, params: dict, population: Sequence[Individual], evaluations: int,

@@ -11,7 +11,9 @@ the target when the first sufficiently strong ground impact occurs (with a penal
 producing such an impact when the scene contains no light)". An impact is the first
 measured physics step whose floor force, averaged over 50 ms (esp.sim.rollout), reaches
 `impact_ratio` W: the blow of a full-marks STRIKE, above what walking gaits press.
-    score    = clip(1 - d_impact / d0, 0, 1)     0 without an impact; d0 at the start
+    score    = clip(1 - d_impact / d0, 0, 1)     d0 at the start; without an impact
+               approach_credit * clip(1 - d_closest / d0, 0, 1) (0 by default: shaping
+               may set it for early generations, so approaching pays before striking does)
     passive  a scenario scores 0 if the slack twin (muscles off) reaches such an impact
              after settling: then the body's own fall makes it
     dark     one more run with no light: an impact there costs `dark_penalty`
@@ -55,7 +57,9 @@ class FightParams:
     dark_penalty: cost of an impact in the scene with no light (ATTACK).
     full_gain: mean distance gained, in body lengths, that earns full marks (RETREAT).
     early: seconds in which coming closer or turning the wrong way is penalised;
-    wrong_weight: the weight of those penalties (RETREAT)."""
+    wrong_weight: the weight of those penalties (RETREAT).
+    approach_credit: shaping for ATTACK: the share of the approach a lit run with no
+    impact earns (0: the task as the paper states it, no impact scores 0)."""
 
     duration: float = 12.0
     settle: float = 1.0
@@ -65,6 +69,7 @@ class FightParams:
     full_gain: float = 2.0
     early: float = 2.0
     wrong_weight: float = 1.0
+    approach_credit: float = 0.0
 
 
 def target_scenario(params, kind: str, angle: float, distance: float | None = None,
@@ -106,6 +111,10 @@ def attack_score(params, scenario, result, built, twins) -> tuple[float, dict]:
     d0 = edge_distance(result.settled_com, scenario)
     d_hit = None if result.impact_step is None else edge_distance(result.impact_com, scenario)
     fitness = 0.0 if passive else attack_fitness(d_hit, d0)
+    if d_hit is None and params.approach_credit > 0 and not passive:
+        start = measured(result, scenario.settle)
+        closest = min(edge_distance(c, scenario) for c in np.asarray(result.com)[start:])
+        fitness = params.approach_credit * attack_fitness(closest, d0)
     return fitness, {"impact": d_hit is not None, "passive_impact": passive,
                      "start_distance": d0, "impact_distance": d_hit,
                      "impact_body_lengths": None if d_hit is None else d_hit / length,
