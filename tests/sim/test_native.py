@@ -17,7 +17,8 @@ from esp.sim.rollout import RolloutConfig, index_by_names, rollout
 from esp.sim.world import Light, Scene
 
 FIELDS = ("times", "xpos", "xquat", "com", "controls", "muscle_signals", "receptor_signals",
-          "outputs", "winners", "light_positions", "floor_force", "floor_total", "settled_com")
+          "outputs", "winners", "light_positions", "floor_force", "floor_total", "floor_mean",
+          "settled_com")
 
 
 def assert_identical(a, b):

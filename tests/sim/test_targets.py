@@ -21,7 +21,8 @@ from esp.sim.rollout import RolloutConfig, impact_window_steps, rollout
 from esp.sim.world import SPIN_RATE, Light, Scene, Target
 
 FIELDS = ("times", "xpos", "xquat", "com", "controls", "receptor_signals", "outputs",
-          "light_positions", "floor_force", "floor_total", "target_force", "target_touch")
+          "light_positions", "floor_force", "floor_total", "floor_mean", "target_force",
+          "target_touch")
 
 
 def box(eyes: tuple = ()) -> Genome:
@@ -135,6 +136,7 @@ def test_an_impact_is_the_first_measured_step_whose_averaged_floor_force_reaches
     weight = float(built.model.body_subtreemass[built.root_body]) * 9.81
     mean = windowed(res.floor_total, res.timestep)
     assert np.isclose(res.max_floor_force, mean.max())
+    assert np.allclose(res.floor_mean, mean)  # record_every 1: every step's average
     # a one-step contact spike is not an impact: the raw peak is above the averaged one
     assert res.floor_total.max() > res.max_floor_force
     # dropped from 2 cm it lands harder than its weight; measured from the first step

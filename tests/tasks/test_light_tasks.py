@@ -94,8 +94,10 @@ def test_turning_towards_the_light_is_the_wrong_way_for_turn_from_light():
 def test_a_flapping_paddle_strikes_the_ground_but_a_toppling_pole_does_not():
     flap = evaluate_genome(creatures.paddler(), EvalRequest(task="strike",
                                                             params={"duration": 2.0}))
-    # its paddle's blows (averaged over 50 ms) press a little over its weight
-    assert flap.fitness > 0.005
+    # its paddle's blows (averaged over 50 ms) press a little over its weight, every part
+    (figures,) = flap.details["scenarios"]
+    assert flap.fitness > 0.0 and len(figures["blows_body_weights"]) == 3
+    assert min(figures["blows_body_weights"]) > figures["passive_body_weights"]
     fall = evaluate_genome(creatures.tall_pole(), EvalRequest(
         task="strike", params={"duration": 2.0, "settle": 0.0}))
     figures = fall.details["scenarios"][0]
@@ -108,3 +110,18 @@ def test_move_to_light_includes_a_light_that_moves_and_stops():
                                              params={"duration": 2.0, "stop_after": 1.0}))
     names = [s["scenario"] for s in ev.details["scenarios"]]
     assert len(names) == 6 and names[-1].startswith("moving light")
+
+
+def test_a_single_blow_is_no_strike_the_weakest_part_counts():
+    from types import SimpleNamespace
+
+    from esp.tasks.strike import part_peaks
+
+    times = np.arange(0.0, 3.5, 0.05)
+    force = np.full_like(times, 10.0)
+    force[(times > 0.7) & (times < 0.8)] = 60.0  # one blow, early in the measured period
+    once = SimpleNamespace(times=times, floor_mean=force)
+    assert part_peaks(once, 0.5, 3).tolist() == [60.0, 10.0, 10.0]
+    force[(times > 1.7) & (times < 1.8)] = 50.0
+    force[(times > 2.9) & (times < 3.0)] = 55.0
+    assert part_peaks(once, 0.5, 3).tolist() == [60.0, 50.0, 55.0]

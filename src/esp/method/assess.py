@@ -60,10 +60,10 @@ CRITERIA: dict[str, Criterion] = {
     "move_to_light": Criterion(text="comes within one body length of the light",
                                test=lambda i: i["closest_body_lengths"] <= 1.0),
     "strike": Criterion(
-        text=f"a ground impact ATTACK counts: at least {IMPACT:g} body weights over 50 ms, "
-             "1 more than its twins produce",
-        test=lambda i: i["peak_body_weights"] >= IMPACT
-        and i["peak_body_weights"] >= i["passive_body_weights"] + 1.0),
+        text=f"a blow ATTACK counts (at least {IMPACT:g} body weights over 50 ms) in every "
+             "second, 1 body weight more than its twins produce",
+        test=lambda i: i["weakest_blow_body_weights"] >= IMPACT
+        and i["weakest_blow_body_weights"] >= i["passive_body_weights"] + 1.0),
     "attack": Criterion(
         text="first strong impact within one body length of the target; none in the dark",
         test=lambda i: (not i["impact"]) if i.get("dark")

@@ -168,6 +168,7 @@ class RolloutResult:
     light_positions: np.ndarray  # [F, L, 3]
     floor_force: np.ndarray  # [F, S] normal force of each segment on the floor, N
     floor_total: np.ndarray  # [F]
+    floor_mean: np.ndarray  # [F] floor force averaged over the IMPACT_WINDOW before each frame
     target_force: np.ndarray  # [F, T] normal force between creature and each target, N
     target_touch: np.ndarray  # [T] first step the creature touched each target, -1 never
     muscle_work: float  # J, summed after settling
@@ -276,7 +277,8 @@ def _result(state: loop_py.LoopState, steps: int, dt: float) -> RolloutResult:
         controls=r["ctrl"][:f], muscle_signals=r["muscle"][:f],
         receptor_signals=r["receptor"][:f], outputs=r["out"][:f], winners=r["winner"][:f],
         light_positions=r["light"][:f], floor_force=r["floor"][:f],
-        floor_total=r["floor_total"][:f], target_force=r["target"][:f],
+        floor_total=r["floor_total"][:f], floor_mean=r["floor_mean"][:f],
+        target_force=r["target"][:f],
         target_touch=state.target_touch[: state.n_targets].copy(),
         destroyed_step=None if state.destroyed_step < 0 else state.destroyed_step,
         impact_step=None if state.impact_step < 0 else state.impact_step,

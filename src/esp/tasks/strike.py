@@ -1,22 +1,26 @@
 """STRIKE (paper section 4.6): "deliver a strike to the ground underneath it" (the
 paper's creature jumps), new muscles allowed.
 
-Measured from contact forces: the rollout records the largest creature-floor normal
-force after settling, averaged over esp.sim.rollout.IMPACT_WINDOW (50 ms), so what
-counts is the impulse of a blow, not the one-step contact spikes a walking gait makes
-(`RolloutResult.max_floor_force`, N). A creature resting on the floor presses with its
-weight W = m g, so the strike is the peak in body weights beyond that, less what its
-twins (esp.tasks.twins: muscles slack, muscles held at their mean) produce by falling,
+Measured from contact forces, averaged over esp.sim.rollout.IMPACT_WINDOW (50 ms), so
+what counts is the impulse of a blow, not the one-step contact spikes a walking gait
+makes (`RolloutResult.floor_mean`, N, one average per recorded frame). A strike must be
+one the creature can deliver whenever the skill is switched on, not a single blow out of
+its starting pose: the measured period is cut into `blows` equal parts, and the strike
+is the weakest part's peak. A creature resting on the floor presses with its weight
+W = m g, so the strike is counted in body weights beyond that, less what its twins
+(esp.tasks.twins: muscles slack, muscles held at their mean) produce by falling,
 toppling or bouncing:
-    peak     = max floor force / W
-    passive  = max(1, peak of each twin)
-    fitness  = clip((peak - passive) / full_strike, 0, 1)
+    peak_k   = largest averaged floor force in part k / W
+    strike   = min_k peak_k
+    passive  = max(1, the twins' largest peak)
+    fitness  = clip((strike - passive) / full_strike, 0, 1)
 so standing still scores 0, and a blow `full_strike` body weights beyond anything the
-body does without working its muscles scores 1. Full marks (1 + 3 = 4 W for a body
-that falls no harder than it weighs) meet ATTACK's impact level (esp.tasks.fight,
-impact_ratio 4): a creature that masters STRIKE has the blow ATTACK asks for. Walking
-gaits measured on evolved creatures press 1.5 to 4.5 W over 50 ms (most under 4), and
-their STRIKE skills 4.2 to 4.6 W, so 4 W is where a blow and a step part.
+body does without working its muscles, in every part, scores 1. Full marks (1 + 3 = 4 W
+for a body that falls no harder than it weighs) meet ATTACK's impact level
+(esp.tasks.fight, impact_ratio 4): a creature that masters STRIKE has the blow ATTACK
+asks for within one part of switching it on. Walking gaits measured on evolved
+creatures press 1.5 to 4.5 W over 50 ms (most under 4), so 4 W is where a blow and a
+step part.
 """
 
 from __future__ import annotations
@@ -32,11 +36,12 @@ from esp.tasks.registry import Scenario, Task, flat_ground, register_task
 class StrikeParams:
     """duration: measured seconds; settle: seconds before measurement starts;
     full_strike: peak floor force, in body weights beyond the passive peak, that earns
-    full marks."""
+    full marks; blows: the equal parts of the measured period that each need a blow."""
 
-    duration: float = 5.0
-    settle: float = 1.0
+    duration: float = 3.0
+    settle: float = 0.5
     full_strike: float = 3.0
+    blows: int = 3
 
 
 def body_weight(built) -> float:
@@ -63,8 +68,28 @@ class Strike(Task):
 
     def score(self, params: StrikeParams, scenario: Scenario, result, built, twins=None):
         weight = body_weight(built)
-        peak = float(result.max_floor_force) / weight
+        peaks = part_peaks(result, scenario.settle, max(1, int(params.blows))) / weight
         passive = max((float(t.max_floor_force) / weight for t in (twins or {}).values()),
                       default=0.0)
-        fitness = strike_fitness(peak, passive, params.full_strike)
-        return fitness, {"peak_body_weights": peak, "passive_body_weights": passive}
+        strike = float(peaks.min())
+        fitness = strike_fitness(strike, passive, params.full_strike)
+        return fitness, {"peak_body_weights": float(result.max_floor_force) / weight,
+                         "weakest_blow_body_weights": strike,
+                         "blows_body_weights": [float(p) for p in peaks],
+                         "passive_body_weights": passive}
+
+
+def part_peaks(result, settle: float, parts: int) -> np.ndarray:
+    """The largest averaged floor force (N) in each of `parts` equal parts of the
+    measured period (frames after `settle`); 0 for a part with no frame."""
+    times = np.asarray(result.times)
+    mean = np.asarray(result.floor_mean)
+    start = settle - 1e-9
+    end = float(times[-1]) if len(times) else settle
+    edges = np.linspace(start, end + 1e-9, parts + 1)
+    out = np.zeros(parts)
+    for k in range(parts):
+        inside = (times >= edges[k]) & (times < edges[k + 1])
+        if inside.any():
+            out[k] = float(mean[inside].max())
+    return out

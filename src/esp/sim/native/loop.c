@@ -108,6 +108,7 @@ typedef struct {
      peaks and impacts are measured on it, so a one-step contact spike is no impact */
   int impact_window;
   double* floor_ring;            /* [impact_window] */
+  double* rec_floor_mean;        /* [frames] that average at each frame */
 } esp_loop;
 
 static double clip01(double v) {
@@ -361,6 +362,7 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
         memcpy(L->rec_light + 3 * (f * L->n_lights + l), d->xpos + 3 * L->light_body[l],
                3 * sizeof(double));
       L->rec_floor_total[f] = floor_total;
+      L->rec_floor_mean[f] = floor_mean;
       for (int t = 0; t < L->n_targets; t++)
         L->rec_target[f * L->n_targets + t] = L->target_force[t];
     }

@@ -79,6 +79,7 @@ class LoopState:
             "muscle": np.zeros((frames, nm)), "receptor": np.zeros((frames, nr)),
             "winner": np.zeros((frames, g), np.int32), "light": np.zeros((frames, nl, 3)),
             "floor": np.zeros((frames, ns)), "floor_total": np.zeros(frames),
+            "floor_mean": np.zeros(frames),
             "target": np.zeros((frames, nt)),
         }
         self.acc = np.zeros(12)
@@ -210,7 +211,7 @@ def _windowed(state: LoopState, n: int, floor_total: float) -> float:
     return total / state.impact_window
 
 
-def _record(state: LoopState, d, now: float, floor_total: float) -> None:
+def _record(state: LoopState, d, now: float, floor_total: float, floor_mean: float) -> None:
     f = int(state.ist[IST_FRAMES])
     state.ist[IST_FRAMES] += 1
     ix, r = state.index, state.rec
@@ -227,6 +228,7 @@ def _record(state: LoopState, d, now: float, floor_total: float) -> None:
     r["winner"][f] = state.winners[: state.spec.n_groups]
     r["light"][f] = d.xpos[ix.light_bodies]
     r["floor_total"][f] = floor_total
+    r["floor_mean"][f] = floor_mean
     r["target"][f] = state.target_force[: state.n_targets]
 
 
@@ -283,7 +285,7 @@ def python_steps(state: LoopState, m: mujoco.MjModel, d: mujoco.MjData, n0: int,
             state.acc[ACC_COM : ACC_COM + 3] = d.subtree_com[ix.segment_bodies[0]]
             state.ist[IST_SETTLED] = 1
         if n % state.record_every == 0 and state.ist[IST_FRAMES] < state.max_frames:
-            _record(state, d, now, floor_total)
+            _record(state, d, now, floor_total, floor_mean)
         done += 1
         if destroyed:
             state.ist[IST_DESTROYED] = n
