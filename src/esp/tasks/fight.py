@@ -64,7 +64,7 @@ class FightParams:
     duration: float = 12.0
     settle: float = 1.0
     distance: float = 2.5
-    impact_ratio: float = 4.0
+    impact_ratio: float = 3.0
     dark_penalty: float = 0.5
     full_gain: float = 2.0
     early: float = 2.0

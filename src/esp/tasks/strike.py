@@ -15,12 +15,13 @@ toppling or bouncing:
     passive  = max(1, the twins' largest peak)
     fitness  = clip((strike - passive) / full_strike, 0, 1)
 so standing still scores 0, and a blow `full_strike` body weights beyond anything the
-body does without working its muscles, in every part, scores 1. Full marks (1 + 3 = 4 W
+body does without working its muscles, in every part, scores 1. Full marks (1 + 2 = 3 W
 for a body that falls no harder than it weighs) meet ATTACK's impact level
-(esp.tasks.fight, impact_ratio 4): a creature that masters STRIKE has the blow ATTACK
-asks for within one part of switching it on. Walking gaits measured on evolved
-creatures press 1.5 to 4.5 W over 50 ms (most under 4), so 4 W is where a blow and a
-step part.
+(esp.tasks.fight, impact_ratio 3): a creature that masters STRIKE has the blow ATTACK
+asks for within one part of switching it on. Measured on evolved creatures over 50 ms:
+MOVE TO LIGHT gaits press 1.9 to 2.8 W, repeatable strikes 3.0 to 3.9 W, so 3 W is
+where a blow and a step part (some FORWARD LOCOMOTION gaits slam harder, up to 4.5 W:
+for those, walking is striking, and ATTACK must approach some other way).
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ class StrikeParams:
 
     duration: float = 3.0
     settle: float = 0.5
-    full_strike: float = 3.0
+    full_strike: float = 2.0
     blows: int = 3
 
 
