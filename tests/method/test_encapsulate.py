@@ -172,3 +172,22 @@ def test_a_stage_that_uses_a_skill_wires_new_nodes_into_its_sigma_node_more_ofte
     focused = wired(dataclasses.replace(base, uses=("B",)))
     assert focused["B"] > 2 * plain["B"]
     assert focused["A"] <= plain["A"]  # the skill the stage does not use gets no more
+
+
+def test_a_new_photoreceptor_in_a_stage_that_uses_skills_arrives_wired_to_one():
+    g = encapsulate(encapsulate(mc.with_muscles(3), "A"), "B")
+    sigma = {k.name: k.sigma for k in g.skills}
+    rates = MutationRates(parameter=0.0, flip=0.0, add_node=0.0, remove_node=0.0,
+                          add_wire=0.0, remove_wire=0.0, rewire=0.0, add_muscle=0.0,
+                          remove_muscle=0.0, add_photoreceptor=1.0, remove_photoreceptor=0.0)
+    perms = Permissions(body=False, muscles=False, photoreceptors=True, uses=("B",))
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        child = mutate(g, rng, rates, perms)
+        eyes = {n.id for n in child.brain if n.type == "photoreceptor"}
+        assert eyes, "an eye was added"
+        readers = {n.id for n in child.brain if eyes & set(n.inputs)}
+        assert readers == {sigma["B"]}
+    plain = mutate(g, rng, rates, dataclasses.replace(perms, uses=()))
+    eyes = {n.id for n in plain.brain if n.type == "photoreceptor"}
+    assert eyes and not any(eyes & set(n.inputs) for n in plain.brain)

@@ -312,7 +312,27 @@ def op_add_photoreceptor(g, rng, perms, limits):
         return None
     seg = _pick(rng, list(g.segments))
     new = Photoreceptor(id=g.next_id(), segment=seg.id, direction=random_unit(rng))
-    return replace(g, photoreceptors=g.photoreceptors + (new,))
+    g = replace(g, photoreceptors=g.photoreceptors + (new,))
+    if perms.uses:
+        g = _wire_new_eyes(g, new.id, rng, perms, limits)
+    return g
+
+
+def _wire_new_eyes(g: Genome, gene: int, rng, perms: Permissions, limits) -> Genome:
+    """In a stage that uses skills, a new photoreceptor arrives wired: its sensor nodes
+    (one per expressed copy) feed one of the used skills' sigma nodes. An unwired eye
+    must wait for an add_wire that picks both it and a used sigma node (about 1 in
+    2500 offspring in TURN TO LIGHT); seeing without acting earns nothing meanwhile."""
+    sigmas = [k.sigma for k in g.skills if k.name in perms.uses]
+    if not sigmas:
+        return g
+    target = int(_pick(rng, sigmas))
+    g = normalize(g, limits.max_segments)
+    eyes = tuple(n.id for n in g.brain if n.type == "photoreceptor" and n.ref is not None
+                 and n.ref.gene == gene)
+    node = next(n for n in g.brain if n.id == target)
+    room = max(0, _input_limit(node, limits) - len(node.inputs))
+    return _set_node(g, replace(node, inputs=node.inputs + eyes[:room]))
 
 
 def op_remove_photoreceptor(g, rng, perms, limits):
