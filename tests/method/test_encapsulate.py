@@ -191,3 +191,43 @@ def test_a_new_photoreceptor_in_a_stage_that_uses_skills_arrives_wired_to_one():
     plain = mutate(g, rng, rates, dataclasses.replace(perms, uses=()))
     eyes = {n.id for n in plain.brain if n.type == "photoreceptor"}
     assert eyes and not any(eyes & set(n.inputs) for n in plain.brain)
+
+
+def controls_on_a_fixed_stream(genome, steps, drive):
+    """Muscle controls per muscle (gene, instance) for sensor signals that depend only on
+    the step and the sensor's own gene, so a later genome's extra muscles and eyes do not
+    change what the others read."""
+    muscles, receptors = phenotype_refs(genome)
+    spec = compile_brain(genome, muscles, receptors)
+    overrides = {spec.row(k): v for k, v in drive.items()}
+    brain = ReferenceBrain(spec.holding(overrides), 0.005)  # as a rollout schedules it
+    m_phase = np.array([r.gene + 0.3 * r.instance for r in muscles], float)
+    r_phase = np.array([r.gene + 0.3 * r.instance for r in receptors], float)
+    out = []
+    for t in range(steps):
+        brain.step(t, 0.5 + 0.5 * np.sin(0.07 * t + m_phase),
+                   0.5 + 0.5 * np.cos(0.05 * t + r_phase), overrides)
+        out.append(brain.controls())
+    columns = np.array(out).T
+    return {(r.gene, r.instance): columns[i] for i, r in enumerate(muscles)}
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**32 - 1))
+def test_a_later_stage_never_changes_what_an_earlier_skill_does_alone(seed):
+    # The ESP guarantee: whatever a later stage evolves, once it is encapsulated, an
+    # earlier skill driven alone (later sigma nodes at 0) moves the muscles exactly as
+    # it did when it was learned.
+    rng = np.random.default_rng(seed)
+    first = encapsulate(random_genome(rng), "A")
+    perms = Permissions(body=False, muscles=True, photoreceptors=True, uses=("A",))
+    g = first
+    for _ in range(6):
+        g = mutate(g, rng, HEAVY, perms)
+    second = encapsulate(g, "B")
+    drive = {first.skills[0].sigma: 1.0}
+    before = controls_on_a_fixed_stream(first, 150, drive)
+    after = controls_on_a_fixed_stream(second, 150, drive)
+    for muscle, control in before.items():
+        assert np.array_equal(after[muscle], control), muscle
+    assert all(not after[m].any() for m in after.keys() - before.keys())

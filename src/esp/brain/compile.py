@@ -14,6 +14,7 @@ no phenotype gets -1: it reads 0 or drives nothing.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -89,6 +90,15 @@ class BrainSpec:
     @property
     def delay_total(self) -> int:
         return int(self.delay_length.sum())
+
+    def holding(self, rows) -> BrainSpec:
+        """This spec with its immediate nodes scheduled for `rows` held (driven)."""
+        held = frozenset(int(r) for r in rows)
+        if not held:
+            return self
+        return dataclasses.replace(self, **immediate_schedule(
+            self.types, self.input_start, self.input_index, self.group_start,
+            self.group_member, held))
 
     def row(self, node_id: int) -> int:
         """Row of the node with this genome id (KeyError if absent)."""
@@ -170,8 +180,14 @@ def compile_brain(
     )
 
 
-def immediate_schedule(types, input_start, inputs, group_start, members) -> dict:
+def immediate_schedule(types, input_start, inputs, group_start, members,
+                       held=frozenset()) -> dict:
     """The order immediate nodes are computed in (BrainSpec.immediate_rows and friends).
+
+    `held` rows (driven nodes, known for the whole step) depend on nothing: their own
+    inputs are ignored, so a cycle through a driven skill's sigma node (a later skill
+    wiring muscle sigma nodes back into an earlier skill's sigma) cannot put the
+    earlier skill's readers before it.
 
     Units are single immediate nodes, or all present members of pandemonium groups that
     share a member; units are ordered by their dependencies on other immediate nodes
@@ -202,7 +218,7 @@ def immediate_schedule(types, input_start, inputs, group_start, members) -> dict
     units: dict[int, list[int]] = {}
     for r in rows:
         units.setdefault(find(r), []).append(r)
-    needs = {u: {find(int(inputs[k])) for r in members_ for k in
+    needs = {u: {find(int(inputs[k])) for r in members_ if r not in held for k in
                  range(input_start[r], input_start[r + 1])
                  if int(inputs[k]) in is_imm and find(int(inputs[k])) != u}
              for u, members_ in units.items()}

@@ -257,7 +257,23 @@ def op_add_wire(g, rng, perms, limits):
     if target is None:
         return None
     source = _pick(rng, [n.id for n in g.brain])
+    if _bypasses_a_gate(g, target, source):
+        return None
     return _set_node(g, replace(target, inputs=target.inputs + (source,)))
+
+
+def _bypasses_a_gate(g: Genome, target: BrainNode, source: int) -> bool:
+    """A wire from an earlier skill's gate (its output, already scaled by its sigma)
+    straight into a sigma node or a new muscle's effector. Encapsulation leaves gates
+    into sigma nodes as they are (they are the earlier skills' own wires), so such a wire
+    would never be gated by the skill that laid it: it would act whenever the earlier
+    skill runs, changing that skill (measured: a FORWARD LOCOMOTION gate wired into TURN
+    TO LIGHT's sigma during MOVE TO LIGHT cut the walker from 0.82 to 0.10 when driven
+    alone)."""
+    if target.type not in ("sigma", "muscle"):
+        return False
+    node = next((n for n in g.brain if n.id == source), None)
+    return node is not None and node.type == "gate" and node.locked
 
 
 def op_remove_wire(g, rng, perms, limits):
@@ -275,6 +291,8 @@ def op_rewire(g, rng, perms, limits):
         return None
     k = _pick(rng, _free_slots(g, target))
     source = _pick(rng, [n.id for n in g.brain])
+    if _bypasses_a_gate(g, target, source):
+        return None
     ins = list(target.inputs)
     ins[k] = source
     return _set_node(g, replace(target, inputs=tuple(ins)))

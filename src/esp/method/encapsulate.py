@@ -6,8 +6,9 @@ one where that skill is preserved and can be switched on and off as a unit:
 1. The skill's nodes are the internal (non-special) brain nodes not locked before this
    stage. They are locked: no later mutation may change, remove or rewire them.
 2. Every muscle effector reads its activation through a muscle sigma node of its own
-   (created once, the first time that muscle is encapsulated), so later skills can share
-   control of the muscle. The effector itself is locked.
+   (created once, the first time that muscle is encapsulated, also when the new muscle
+   read an earlier muscle's sigma node), so later skills can share control of the
+   muscle. The effector itself is locked.
 3. A new skill sigma node (sum of its inputs, clipped to [0, 1]; none yet) is added.
 4. Every wire into a sigma node that this stage made (any input that is not the gate of
    an earlier skill: wires from the skill's nodes, and also wires this stage laid from
@@ -85,7 +86,10 @@ def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
     # Every effector behind a muscle sigma node of its own, and locked.
     for n in genome.brain:
         if n.type == "muscle":
-            if not (n.inputs and n.inputs[0] in fronted):
+            # A muscle new in this stage gets a front of its own even when it reads an
+            # earlier muscle's sigma node: sharing it, the new muscle would pull whenever
+            # the earlier skills drive that muscle, changing what they do.
+            if not (n.inputs and n.inputs[0] in fronted) or not n.locked:
                 front = BrainNode(id=next_id, type="sigma", inputs=n.inputs[:1])
                 next_id += 1
                 added.append(front)

@@ -244,6 +244,7 @@ def rollout(
     for target, mocap in zip(targets, index.target_mocap, strict=True):
         d.mocap_pos[mocap] = (*target.position, 0.0)
     overrides = {brain.row(node_id): float(v) for node_id, v in config.drive.items()}
+    brain = brain.holding(overrides)
     dt = float(m.opt.timestep)
     settle_steps = int(round(config.settle / dt))
     total = settle_steps + int(round(config.duration / dt))
