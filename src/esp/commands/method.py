@@ -318,18 +318,10 @@ def cmd_assess(args: argparse.Namespace) -> int:
 
     load_plugins(args.plugin)
     if args.target.is_dir():
-        from esp.method.runner import KIND, plan_from_dict
-        from esp.store.db import RunStore
+        from esp.method.collect import finished_plan
 
-        with RunStore.open(args.target, write=False) as store:
-            if store.kind() != KIND:
-                raise RunError(f"{args.target}: not a syllabus run")
-            plan = plan_from_dict(store.settings(), str(args.target / "run.db"))
-        final = args.target / "final.json"
-        if not final.exists():
-            raise InputError(str(args.target), "final.json", "the run has not finished its "
-                             "syllabus yet (esp resume it first)")
-        genome = load_genome(final)
+        plan = finished_plan(args.target)
+        genome = load_genome(args.target / "final.json")
         known = {k.name: (k.task, dict(k.params)) for k in plan.syllabus.skills}
     else:
         genome = load_genome(args.target)

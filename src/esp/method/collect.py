@@ -53,16 +53,24 @@ def stage_records(store: RunStore, plan) -> list[dict]:
     return out
 
 
-def collect(folder: Path, out: Path, seed: int = 1) -> dict:
-    """Write the zoo entry of a finished syllabus run (module docstring); returns the
-    report written to assess.json."""
+def finished_plan(folder: Path):
+    """The RunPlan of a syllabus run that has written its final creature (RunError or
+    InputError saying what is missing otherwise)."""
     with RunStore.open(folder, write=False) as store:
         if store.kind() != KIND:
             raise RunError(f"{folder}: not a syllabus run")
         plan = plan_from_dict(store.settings(), str(folder / "run.db"))
-        if not (folder / "final.json").exists():
-            raise InputError(str(folder), "final.json", "the run has not finished its "
-                             "syllabus yet (esp resume it first)")
+    if not (folder / "final.json").exists():
+        raise InputError(str(folder), "final.json", "the run has not finished its "
+                         "syllabus yet (esp resume it first)")
+    return plan
+
+
+def collect(folder: Path, out: Path, seed: int = 1) -> dict:
+    """Write the zoo entry of a finished syllabus run (module docstring); returns the
+    report written to assess.json."""
+    plan = finished_plan(folder)
+    with RunStore.open(folder, write=False) as store:
         records = stage_records(store, plan)
     known = {k.name: (k.task, dict(k.params)) for k in plan.syllabus.skills}
     out.mkdir(parents=True, exist_ok=True)
