@@ -141,4 +141,4 @@ def test_the_paper_syllabus_learns_all_ten_skills_in_order(tmp_path):
         "STRIKE", "ATTACK", "TURN FROM LIGHT", "RETREAT", "FIGHT OR FLIGHT"]
     assert [list(g) for g in final["pandemonium"]] == [
         ["LEFT TURN", "RIGHT TURN"], ["TURN TO LIGHT", "TURN FROM LIGHT"],
-        ["ATTACK", "RETREAT"]]
+        ["MOVE TO LIGHT", "STRIKE"], ["ATTACK", "RETREAT"]]

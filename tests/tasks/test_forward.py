@@ -108,3 +108,22 @@ def test_a_body_held_in_one_posture_earns_nothing_whatever_it_does():
     ev = evaluate_genome(dataclasses.replace(held, brain=brain), FORWARD)
     assert ev.failure is None
     assert speed_of(ev) == 0.0
+
+
+def test_a_friction_spread_trains_on_three_floors_and_scores_their_mean():
+    from pathlib import Path
+
+    from esp.genome.codec import load_genome
+    from esp.tasks.registry import training_frictions
+
+    genome = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "forward.json")
+    one = evaluate_genome(genome, FORWARD)
+    three = evaluate_genome(genome, dataclasses.replace(
+        FORWARD, params={**FORWARD.params, "friction_spread": 0.4}))
+    assert training_frictions(0.4) == (1.0, 0.714, 1.4)
+    rows = three.details["scenarios"]
+    assert [r["scenario"] for r in rows] == ["flat", "floor friction 0.714", "floor friction 1.4"]
+    # The friction-1 floor is the one floor of the plain task; the others are other physics.
+    assert rows[0]["score"] == one.fitness > 0
+    assert rows[2]["score"] != rows[0]["score"]
+    assert three.fitness == pytest.approx(sum(r["score"] for r in rows) / 3)

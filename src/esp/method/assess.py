@@ -91,7 +91,8 @@ def _jitter(rng: np.random.Generator, angles, spread: float = 5.0) -> list[float
     return [round(float(a + rng.uniform(-spread, spread)), 1) for a in angles]
 
 
-# Floors the body skills never trained on (training: friction 1), slipperier and grippier.
+# Floors the body skills never trained on (training: friction 1, and with the paper
+# syllabus's friction_spread 0.4 also 0.714 and 1.4), slipperier and grippier.
 HELD_OUT_FRICTIONS = (0.6, 0.8, 1.25, 1.5)
 
 

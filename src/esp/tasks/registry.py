@@ -40,11 +40,24 @@ class Scenario:
     impact_ratio: float = 0.0
 
 
+def training_frictions(spread: float) -> tuple[float, ...]:
+    """Floor friction coefficients a body skill trains on: 1, and with a spread s > 0
+    also 1 / (1 + s) and 1 + s (a slipperier and a grippier floor, symmetric in ratio)."""
+    if spread <= 0:
+        return (1.0,)
+    return (1.0, round(1.0 / (1.0 + spread), 3), round(1.0 + spread, 3))
+
+
 def flat_ground(params) -> list[Scenario]:
-    """The one scenario of a task on empty flat ground: `params.duration` measured
-    seconds after `params.settle`."""
-    return [Scenario(name="flat", scene=Scene(), duration=params.duration,
-                     settle=params.settle)]
+    """The scenarios of a task on empty flat ground: `params.duration` measured seconds
+    after `params.settle`, on each floor of `training_frictions(params.friction_spread)`
+    (one floor, friction 1, for a task without that parameter). A gait tuned to a single
+    floor is a brittle skill: held-out tests use other floors (esp.method.assess)."""
+    spread = float(getattr(params, "friction_spread", 0.0))
+    return [Scenario(name="flat" if friction == 1.0 else f"floor friction {friction:g}",
+                     scene=Scene(floor_friction=friction), duration=params.duration,
+                     settle=params.settle)
+            for friction in training_frictions(spread)]
 
 
 class Task(ABC):

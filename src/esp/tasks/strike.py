@@ -37,12 +37,15 @@ from esp.tasks.registry import Scenario, Task, flat_ground, register_task
 class StrikeParams:
     """duration: measured seconds; settle: seconds before measurement starts;
     full_strike: peak floor force, in body weights beyond the passive peak, that earns
-    full marks; blows: the equal parts of the measured period that each need a blow."""
+    full marks; blows: the equal parts of the measured period that each need a blow.
+    friction_spread: s > 0 also trains on floors of friction 1 / (1 + s) and 1 + s
+    (esp.tasks.registry.training_frictions); fitness is the mean over the floors."""
 
     duration: float = 3.0
     settle: float = 0.5
     full_strike: float = 2.0
     blows: int = 3
+    friction_spread: float = 0.0
 
 
 def body_weight(built) -> float:

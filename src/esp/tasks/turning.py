@@ -38,12 +38,15 @@ from esp.tasks.registry import Scenario, Task, flat_ground, register_task
 class TurnParams:
     """duration: measured seconds. settle: seconds before measurement starts.
     max_rate: rotation rate in rad/s that earns full marks (0.5 rad/s: a turn in 12.6 s).
-    drift_tolerance: centre-of-mass travel, in body lengths, that halves the score."""
+    drift_tolerance: centre-of-mass travel, in body lengths, that halves the score.
+    friction_spread: s > 0 also trains on floors of friction 1 / (1 + s) and 1 + s
+    (esp.tasks.registry.training_frictions); fitness is the mean over the floors."""
 
     duration: float = 10.0
     settle: float = 1.0
     max_rate: float = 0.5
     drift_tolerance: float = 0.5
+    friction_spread: float = 0.0
 
 
 def _rotate(quat: np.ndarray, axis: int) -> np.ndarray:
