@@ -100,8 +100,12 @@ class LiveSession:
         s.override_row[:] = rows
         s.override_value[:] = [v for _, v in held] + [0.0] * len(free)
         s.overrides = dict(held)
-        if s.struct is None:
-            s.struct = s.make_struct()
+        # Held sigma nodes schedule first, as in a rollout (BrainSpec.holding); the loop
+        # state (node outputs, delays, physics) is kept, only the schedule changes.
+        s.spec = self.brain.holding(s.overrides)
+        if s.brain is not None:
+            s.brain.spec = s.spec
+        s.struct = s.make_struct()
         s.struct.n_overrides = len(held)
 
     def advance(self, seconds: float) -> None:
