@@ -121,6 +121,21 @@ def attack_score(params, scenario, result, built, twins) -> tuple[float, dict]:
                      "destroyed": result.destroyed}
 
 
+def attack_needs_twins(params, scenario, result) -> bool:
+    """Whether the slack twin can matter: it only ever takes a score away (a passive
+    impact voids a lit run's score and excuses an impact in the dark), so a run with no
+    impact, and no approach credit to lose, scores 0 without it."""
+    if result.impact_step is not None:
+        return True
+    return params.approach_credit > 0 and not scenario.info.get("dark")
+
+
+def retreat_needs_twins(result, scenario, early: float) -> bool:
+    """A destroyed creature, or one that ended no further away on average, scores 0
+    whatever its twins did (they are subtracted)."""
+    return not result.destroyed and _gain(result, scenario, early)[0] > 0.0
+
+
 def _gain(result, scenario, early: float) -> tuple[float, float, float, float]:
     """(mean gain, approach in the first `early` s, final gain, d0), m."""
     start = measured(result, scenario.settle)
@@ -175,6 +190,9 @@ class Attack(_Targeted):
         return [target_scenario(params, "disc", a) for a in ATTACK_ANGLES] + [
             dark_scenario(params)]
 
+    def needs_twins(self, params, scenario, result) -> bool:
+        return attack_needs_twins(params, scenario, result)
+
     def score(self, params, scenario, result, built, twins=None):
         return attack_score(params, scenario, result, built, twins)
 
@@ -192,6 +210,9 @@ class Retreat(_Targeted):
 
     def scenarios(self, params, rng: np.random.Generator):
         return [target_scenario(params, "stack", a) for a in RETREAT_ANGLES]
+
+    def needs_twins(self, params, scenario, result) -> bool:
+        return retreat_needs_twins(result, scenario, params.early)
 
     def score(self, params, scenario, result, built, twins=None):
         return retreat_score(params, scenario, result, built, twins)
@@ -219,6 +240,11 @@ class FightOrFlight(_Targeted):
         for a in FIGHT_ANGLES:
             out += [target_scenario(params, "disc", a), target_scenario(params, "stack", a)]
         return out
+
+    def needs_twins(self, params, scenario, result) -> bool:
+        if scenario.info.get("stack"):
+            return retreat_needs_twins(result, scenario, params.early)
+        return attack_needs_twins(params, scenario, result)
 
     def score(self, params, scenario, result, built, twins=None):
         if scenario.info.get("stack"):

@@ -195,12 +195,20 @@ class _Orient(Task):
         wrong = wrong_turn(result, scenario, errors, params.early) if self.away else 0.0
         return aim_score(errors), wrong, errors
 
+    def needs_twins(self, params, scenario, result) -> bool:
+        # Twins only ever lower the score: a run that earns nothing before them is done.
+        aim, wrong, _ = self._raw(params, scenario, result)
+        return aim - self._penalty(params, wrong) > 0.0
+
+    def _penalty(self, params, wrong: float) -> float:
+        return params.wrong_weight * wrong / (math.pi / 2) if self.away else 0.0
+
     def score(self, params, scenario, result, built, twins=None):
         aim, wrong, errors = self._raw(params, scenario, result)
         passive = max((self._raw(params, scenario, t)[0] for t in (twins or {}).values()),
                       default=0.0)
-        penalty = params.wrong_weight * wrong / (math.pi / 2) if self.away else 0.0
-        fitness = float(np.clip(aim - max(0.0, passive) - penalty, 0.0, 1.0))
+        fitness = float(np.clip(aim - max(0.0, passive) - self._penalty(params, wrong),
+                                0.0, 1.0))
         times = np.asarray(result.times)[measured(result, scenario.settle):]
         return fitness, {"aim": aim, "passive_aim": passive, "wrong_turn": wrong,
                          "initial_error_deg": math.degrees(abs(float(errors[0]))),
@@ -292,6 +300,11 @@ class MoveToLight(Task):
 
     def adapt(self, params, scenarios, genome, plan):
         return face_locomotion(scenarios, genome, plan)
+
+    def needs_twins(self, params, scenario, result) -> bool:
+        # No distance closed, no score, whatever the twins do (they only subtract).
+        d0, d_end, _ = approach(result, scenario)
+        return d0 - d_end > 0.0
 
     def score(self, params, scenario, result, built, twins=None):
         length = max(float(built.plan.body_length), 1e-6)
