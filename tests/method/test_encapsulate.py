@@ -193,6 +193,36 @@ def test_a_new_photoreceptor_in_a_stage_that_uses_skills_arrives_wired_to_one():
     assert eyes and not any(eyes & set(n.inputs) for n in plain.brain)
 
 
+def test_a_stage_that_uses_two_rival_skills_gets_mirrored_eyes_one_per_rival():
+    # TURN TO LIGHT uses LEFT TURN and RIGHT TURN, one pandemonium group: an eye and its
+    # mirror image about the locomotion direction's vertical plane, one wired to each.
+    g = encapsulate(encapsulate(mc.with_muscles(3), "A"), "B")
+    g = dataclasses.replace(g, pandemonium=(("A", "B"),), locomotion_direction=(0.6, 0.8))
+    sigma = {k.name: k.sigma for k in g.skills}
+    rates = MutationRates(parameter=0.0, flip=0.0, add_node=0.0, remove_node=0.0,
+                          add_wire=0.0, remove_wire=0.0, rewire=0.0, add_muscle=0.0,
+                          remove_muscle=0.0, add_photoreceptor=1.0, remove_photoreceptor=0.0)
+    perms = Permissions(body=False, muscles=False, photoreceptors=True, uses=("A", "B"))
+    rng = np.random.default_rng(5)
+    across = np.array([-0.8, 0.6, 0.0])
+    first_to_a = 0
+    for _ in range(20):
+        child = mutate(g, rng, rates, perms)
+        new = child.photoreceptors[len(g.photoreceptors):]
+        assert len(new) == 2 and {r.segment for r in new} == {g.root}
+        d1, d2 = (np.asarray(r.direction) for r in new)
+        assert d1 @ across == pytest.approx(-(d2 @ across))
+        assert d1 - (d1 @ across) * across == pytest.approx(d2 - (d2 @ across) * across)
+        readers = [{n.id for n in child.brain if any(
+            e.ref is not None and e.ref.gene == r.id and e.id in n.inputs
+            for e in child.brain)} for r in new]
+        assert sorted(map(tuple, readers)) == sorted([(sigma["A"],), (sigma["B"],)])
+        first_to_a += readers[0] == {sigma["A"]}
+    assert 0 < first_to_a < 20  # which eye drives which rival is evolution's choice
+    single = mutate(g, rng, rates, dataclasses.replace(perms, uses=("A",)))
+    assert len(single.photoreceptors) == len(g.photoreceptors) + 1
+
+
 def controls_on_a_fixed_stream(genome, steps, drive):
     """Muscle controls per muscle (gene, instance) for sensor signals that depend only on
     the step and the sensor's own gene, so a later genome's extra muscles and eyes do not

@@ -328,23 +328,56 @@ def op_remove_muscle(g, rng, perms, limits):
 def op_add_photoreceptor(g, rng, perms, limits):
     if not perms.photoreceptors:
         return None
+    rivals = _rival_uses(g, perms)
+    if rivals:
+        return _add_eye_pair(g, rng, rivals, limits)
     seg = _pick(rng, list(g.segments))
     new = Photoreceptor(id=g.next_id(), segment=seg.id, direction=random_unit(rng))
     g = replace(g, photoreceptors=g.photoreceptors + (new,))
     if perms.uses:
-        g = _wire_new_eyes(g, new.id, rng, perms, limits)
+        sigmas = [k.sigma for k in g.skills if k.name in perms.uses]
+        g = _wire_new_eyes(g, new.id, _pick(rng, sigmas), limits) if sigmas else g
     return g
 
 
-def _wire_new_eyes(g: Genome, gene: int, rng, perms: Permissions, limits) -> Genome:
+def _rival_uses(g: Genome, perms: Permissions) -> tuple[int, int] | None:
+    """The sigma nodes of two used skills in one pandemonium group (LEFT TURN and RIGHT
+    TURN for TURN TO LIGHT), or None."""
+    sigma = {k.name: k.sigma for k in g.skills}
+    for group in g.pandemonium:
+        used = [sigma[name] for name in group if name in perms.uses and name in sigma]
+        if len(used) == 2:
+            return used[0], used[1]
+    return None
+
+
+def _add_eye_pair(g: Genome, rng, rivals: tuple[int, int], limits) -> Genome:
+    """Two eyes on the root segment, mirror images about the vertical plane of the
+    locomotion direction, each wired into one of two rival skills (a Braitenberg
+    vehicle: the eye on the light's side drives one turn, its twin the other, and
+    pandemonium lets the brighter side win). One eye at a time, evolution had to find a
+    second eye on the other side wired to the other turn before either was worth much:
+    a TURN TO LIGHT stage ended with two unrelated eyes and reached a heading error
+    under 30 degrees one time in three on held-out lights."""
+    direction = np.asarray(random_unit(rng))
+    lx, ly = g.locomotion_direction or (1.0, 0.0)
+    across = np.array([-ly, lx, 0.0]) / max(float(np.hypot(lx, ly)), 1e-9)
+    mirrored = direction - 2.0 * float(direction @ across) * across
+    first = Photoreceptor(id=g.next_id(), segment=g.root,
+                          direction=tuple(float(x) for x in direction))
+    second = Photoreceptor(id=first.id + 1, segment=g.root,
+                           direction=tuple(float(x) for x in mirrored))
+    g = replace(g, photoreceptors=g.photoreceptors + (first, second))
+    order = rivals if rng.random() < 0.5 else rivals[::-1]
+    g = _wire_new_eyes(g, first.id, order[0], limits)
+    return _wire_new_eyes(g, second.id, order[1], limits)
+
+
+def _wire_new_eyes(g: Genome, gene: int, target: int, limits) -> Genome:
     """In a stage that uses skills, a new photoreceptor arrives wired: its sensor nodes
-    (one per expressed copy) feed one of the used skills' sigma nodes. An unwired eye
+    (one per expressed copy) feed a used skill's sigma node (`target`). An unwired eye
     must wait for an add_wire that picks both it and a used sigma node (about 1 in
     2500 offspring in TURN TO LIGHT); seeing without acting earns nothing meanwhile."""
-    sigmas = [k.sigma for k in g.skills if k.name in perms.uses]
-    if not sigmas:
-        return g
-    target = int(_pick(rng, sigmas))
     g = normalize(g, limits.max_segments)
     eyes = tuple(n.id for n in g.brain if n.type == "photoreceptor" and n.ref is not None
                  and n.ref.gene == gene)
