@@ -20,6 +20,8 @@ from esp.genome.mutate import MutationRates, Permissions, locked_parts, mutate
 from esp.genome.random import random_genome
 from esp.genome.sync import phenotype_refs
 from esp.method.encapsulate import encapsulate, gate_ids
+from esp.method.runner import permissions
+from esp.method.syllabus import load_syllabus
 from esp.tasks.evaluate import EvalRequest, prepare, run_scenario
 
 GENOMES = [("evolved", mc.evolved), ("random-3", lambda: mc.with_muscles(3)),
@@ -193,16 +195,17 @@ def test_a_new_photoreceptor_in_a_stage_that_uses_skills_arrives_wired_to_one():
     assert eyes and not any(eyes & set(n.inputs) for n in plain.brain)
 
 
-def test_a_stage_that_uses_two_rival_skills_gets_mirrored_eyes_one_per_rival():
-    # TURN TO LIGHT uses LEFT TURN and RIGHT TURN, one pandemonium group: an eye and its
-    # mirror image about the locomotion direction's vertical plane, one wired to each.
+def test_a_stage_that_uses_two_mirror_skills_gets_mirrored_eyes_one_per_skill():
+    # TURN TO LIGHT uses LEFT TURN and RIGHT TURN, mirror images: an eye and its mirror
+    # image about the locomotion direction's vertical plane, one wired to each.
     g = encapsulate(encapsulate(mc.with_muscles(3), "A"), "B")
-    g = dataclasses.replace(g, pandemonium=(("A", "B"),), locomotion_direction=(0.6, 0.8))
+    g = dataclasses.replace(g, locomotion_direction=(0.6, 0.8))
     sigma = {k.name: k.sigma for k in g.skills}
     rates = MutationRates(parameter=0.0, flip=0.0, add_node=0.0, remove_node=0.0,
                           add_wire=0.0, remove_wire=0.0, rewire=0.0, add_muscle=0.0,
                           remove_muscle=0.0, add_photoreceptor=1.0, remove_photoreceptor=0.0)
-    perms = Permissions(body=False, muscles=False, photoreceptors=True, uses=("A", "B"))
+    perms = Permissions(body=False, muscles=False, photoreceptors=True, uses=("A", "B"),
+                        mirrored=("A", "B"))
     rng = np.random.default_rng(5)
     across = np.array([-0.8, 0.6, 0.0])
     first_to_a = 0
@@ -218,9 +221,18 @@ def test_a_stage_that_uses_two_rival_skills_gets_mirrored_eyes_one_per_rival():
             for e in child.brain)} for r in new]
         assert sorted(map(tuple, readers)) == sorted([(sigma["A"],), (sigma["B"],)])
         first_to_a += readers[0] == {sigma["A"]}
-    assert 0 < first_to_a < 20  # which eye drives which rival is evolution's choice
-    single = mutate(g, rng, rates, dataclasses.replace(perms, uses=("A",)))
+    assert 0 < first_to_a < 20  # which eye drives which skill is evolution's choice
+    # Two used skills that are not mirror images (ATTACK uses MOVE TO LIGHT and STRIKE):
+    # one eye at a time, as before.
+    single = mutate(g, rng, rates, dataclasses.replace(perms, mirrored=None))
     assert len(single.photoreceptors) == len(g.photoreceptors) + 1
+
+
+def test_the_paper_syllabus_pairs_eyes_only_in_the_stages_that_use_both_turns():
+    paper = load_syllabus("paper")
+    paired = {k.name: permissions(k, paper).mirrored for k in paper.skills}
+    assert {k for k, v in paired.items() if v} == {"TURN TO LIGHT", "TURN FROM LIGHT"}
+    assert set(paired["TURN TO LIGHT"]) == {"LEFT TURN", "RIGHT TURN"}
 
 
 def controls_on_a_fixed_stream(genome, steps, drive):

@@ -77,6 +77,9 @@ class Permissions:
     # that join a node go into these skills' sigma nodes, so a stage starts switching
     # its lower skills on early instead of wiring mostly into muscle sigma nodes.
     uses: tuple[str, ...] = ()
+    # Two used skills that are mirror images (LEFT TURN, RIGHT TURN in TURN TO LIGHT):
+    # new eyes come in mirrored pairs, one wired into each.
+    mirrored: tuple[str, str] | None = None
 
 
 def locked_parts(g: Genome) -> dict[tuple[str, int], object]:
@@ -328,9 +331,9 @@ def op_remove_muscle(g, rng, perms, limits):
 def op_add_photoreceptor(g, rng, perms, limits):
     if not perms.photoreceptors:
         return None
-    rivals = _rival_uses(g, perms)
-    if rivals:
-        return _add_eye_pair(g, rng, rivals, limits)
+    sigma = {k.name: k.sigma for k in g.skills}
+    if perms.mirrored and all(name in sigma for name in perms.mirrored):
+        return _add_eye_pair(g, rng, tuple(sigma[n] for n in perms.mirrored), limits)
     seg = _pick(rng, list(g.segments))
     new = Photoreceptor(id=g.next_id(), segment=seg.id, direction=random_unit(rng))
     g = replace(g, photoreceptors=g.photoreceptors + (new,))
@@ -340,25 +343,14 @@ def op_add_photoreceptor(g, rng, perms, limits):
     return g
 
 
-def _rival_uses(g: Genome, perms: Permissions) -> tuple[int, int] | None:
-    """The sigma nodes of two used skills in one pandemonium group (LEFT TURN and RIGHT
-    TURN for TURN TO LIGHT), or None."""
-    sigma = {k.name: k.sigma for k in g.skills}
-    for group in g.pandemonium:
-        used = [sigma[name] for name in group if name in perms.uses and name in sigma]
-        if len(used) == 2:
-            return used[0], used[1]
-    return None
-
-
-def _add_eye_pair(g: Genome, rng, rivals: tuple[int, int], limits) -> Genome:
+def _add_eye_pair(g: Genome, rng, sigmas: tuple[int, int], limits) -> Genome:
     """Two eyes on the root segment, mirror images about the vertical plane of the
-    locomotion direction, each wired into one of two rival skills (a Braitenberg
-    vehicle: the eye on the light's side drives one turn, its twin the other, and
-    pandemonium lets the brighter side win). One eye at a time, evolution had to find a
-    second eye on the other side wired to the other turn before either was worth much:
-    a TURN TO LIGHT stage ended with two unrelated eyes and reached a heading error
-    under 30 degrees one time in three on held-out lights."""
+    locomotion direction, each wired into the sigma node of one of two mirror-image
+    skills (a Braitenberg vehicle: the eye on the light's side drives one turn, its
+    twin the other, and pandemonium lets the brighter side win). One eye at a time,
+    evolution had to find a second eye on the other side wired to the other turn
+    before either was worth much: a TURN TO LIGHT stage ended with two unrelated eyes
+    and reached a heading error under 30 degrees one time in three on held-out lights."""
     direction = np.asarray(random_unit(rng))
     lx, ly = g.locomotion_direction or (1.0, 0.0)
     across = np.array([-ly, lx, 0.0]) / max(float(np.hypot(lx, ly)), 1e-9)
@@ -368,7 +360,7 @@ def _add_eye_pair(g: Genome, rng, rivals: tuple[int, int], limits) -> Genome:
     second = Photoreceptor(id=first.id + 1, segment=g.root,
                            direction=tuple(float(x) for x in mirrored))
     g = replace(g, photoreceptors=g.photoreceptors + (first, second))
-    order = rivals if rng.random() < 0.5 else rivals[::-1]
+    order = sigmas if rng.random() < 0.5 else sigmas[::-1]
     g = _wire_new_eyes(g, first.id, order[0], limits)
     return _wire_new_eyes(g, second.id, order[1], limits)
 

@@ -38,7 +38,7 @@ from esp.method.encapsulate import encapsulate
 from esp.method.syllabus import SkillSpec, Syllabus, syllabus_from_dict, syllabus_to_dict
 from esp.store.db import RunStore, kill_point
 from esp.tasks.evaluate import EvalRequest, evaluate
-from esp.tasks.registry import load_plugins
+from esp.tasks.registry import get_task, load_plugins
 
 KIND = "esp"
 PICKS = ("best", "ask")
@@ -90,9 +90,15 @@ def stage_settings(plan: RunPlan, index: int, attempt: int) -> EvolutionSettings
     return replace(s, seed=int((int(state[0]) << 31) ^ int(state[1])) % (2**63))
 
 
-def permissions(skill: SkillSpec) -> Permissions:
+def permissions(skill: SkillSpec, syllabus: Syllabus) -> Permissions:
+    """What the stage of `skill` may evolve; `mirrored` names two used skills whose tasks
+    are mirror images (esp.tasks.registry.Task.mirror)."""
+    task_of = {k.name: k.task for k in syllabus.skills}
+    mirrored = next(((a, b) for a in skill.uses for b in skill.uses
+                     if get_task(task_of[a]).mirror == task_of[b]), None)
     return Permissions(body=skill.allow.body, muscles=skill.allow.muscles,
-                       photoreceptors=skill.allow.photoreceptors, uses=tuple(skill.uses))
+                       photoreceptors=skill.allow.photoreceptors, uses=tuple(skill.uses),
+                       mirrored=mirrored)
 
 
 def known_skills(plan: RunPlan) -> tuple[str, ...]:
@@ -219,7 +225,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             result = evolve(settings, executor=executor,
                             evaluate_fn=stage_evaluate(skill, syllabus, plan.plugins),
                             store=store, stage=stage_name(skill.name, a),
-                            variation=Variation(permissions=permissions(skill)),
+                            variation=Variation(permissions=permissions(skill, syllabus)),
                             seeds=[seed_doc] if seed_doc is not None else None,
                             on_generation=on_generation)
             results.append((a, result))

@@ -68,6 +68,9 @@ class Task(ABC):
     Params: ClassVar[type]
     # Twin rollouts (esp.tasks.twins) each scenario also gets, passed to `score`.
     twins: ClassVar[tuple[str, ...]] = ()
+    # The task that is this one's mirror image (left_turn / right_turn): a stage that
+    # uses skills of both gets its new eyes in mirrored pairs (esp.genome.mutate).
+    mirror: ClassVar[str | None] = None
 
     def parse_params(self, values: Mapping[str, Any], source: str = "<task params>"):
         """Params from a plain mapping, with a clear error for unknown or bad values."""

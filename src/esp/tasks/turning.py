@@ -122,6 +122,7 @@ class LeftTurn(_Turn):
     """Counter-clockwise rotation about the vertical, seen from above (section 4.2)."""
 
     name = "left_turn"
+    mirror = "right_turn"
     direction = 1.0
 
 
@@ -130,4 +131,5 @@ class RightTurn(_Turn):
     """Clockwise rotation about the vertical, seen from above (section 4.3)."""
 
     name = "right_turn"
+    mirror = "left_turn"
     direction = -1.0
