@@ -57,6 +57,15 @@ def test_round_trip_is_exact_for_floats_and_structure():
     assert genome_to_dict(loads(json.dumps(data)))["segments"][0]["density"] == 0.1 + 0.2 + 999
 
 
+def test_gait_peak_is_kept_when_measured_and_checked(doc):
+    g = genome_from_dict(doc)
+    assert g.gait_peak is None and "gait_peak" not in genome_to_dict(g)
+    measured = genome_from_dict({**doc, "gait_peak": 4.25})
+    assert measured.gait_peak == 4.25 and genome_from_dict(genome_to_dict(measured)) == measured
+    expect({**doc, "gait_peak": -1.0}, "gait_peak", "outside the allowed range")
+    expect({**doc, "gait_peak": "hard"}, "gait_peak", "expected a number")
+
+
 def test_missing_and_unknown_keys(doc):
     bad = copy.deepcopy(doc)
     del bad["segments"][0]["density"]

@@ -138,3 +138,23 @@ def test_a_skill_in_a_pandemonium_group_is_learned_with_the_group_in_force():
     # The first skill competes in no group and is evaluated as it is.
     first = next(k for k in syllabus.skills if k.name == "FORWARD LOCOMOTION")
     assert not isinstance(stage_evaluate(first, syllabus, ()), PandemoniumEvaluate)
+
+
+def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
+    from pathlib import Path
+
+    from esp.genome.codec import genome_to_dict
+    from esp.method.control import measure_gait_peak
+    from esp.method.runner import _with_gait_peak, stage_settings
+
+    plan = RunPlan(syllabus=load_syllabus("paper"))
+    strike = next(i for i, k in enumerate(plan.syllabus.skills) if k.task == "strike")
+    settings = stage_settings(plan, strike, 1)
+    zoo = Path(__file__).resolve().parents[2] / "zoo" / "paper-s1"
+    walker = load_genome(zoo / "05-move-to-light.json")  # five skills, before STRIKE
+    doc = _with_gait_peak(genome_to_dict(walker), settings)
+    peak = doc["gait_peak"]
+    # the hardest any of its five skills presses, on STRIKE's three floors
+    assert peak == measure_gait_peak(walker, settings.params_at(0))
+    assert peak > 1.0
+    assert _with_gait_peak(doc, settings) == doc  # measured once; a resumed run keeps it

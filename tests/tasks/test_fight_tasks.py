@@ -98,3 +98,20 @@ def test_approach_credit_shapes_attack_by_paying_for_coming_closer_without_a_str
     (figures,) = shaped.details["scenarios"]
     assert plain.details["scenarios"][0]["score"] == 0.0 and figures["impact"] is False
     assert 0.0 < figures["score"] <= 0.5
+
+
+def test_an_impact_must_beat_the_creature_s_own_gait_peak():
+    # The paddler's stomps reach 1.05 body weights; a creature whose gaits already press
+    # that hard (genome.gait_peak) needs impact_margin more before a stomp counts.
+    import dataclasses
+
+    request = EvalRequest(task="attack", params={"duration": 2.0, "impact_ratio": 1.05})
+    stomper = dataclasses.replace(creatures.paddler(), gait_peak=1.0)
+    ev = evaluate_genome(stomper, request)
+    assert not any(s["impact"] for s in ev.details["scenarios"])
+    assert all(s["impact_level_body_weights"] == pytest.approx(2.0)
+               for s in ev.details["scenarios"][:-1])
+    # A light-footed creature (gait peak + margin under impact_ratio) keeps impact_ratio.
+    light = evaluate_genome(dataclasses.replace(stomper, gait_peak=0.01), request)
+    assert all(s["impact"] for s in light.details["scenarios"])
+    assert light.details["scenarios"][0]["impact_level_body_weights"] == pytest.approx(1.05)

@@ -105,6 +105,19 @@ def test_a_flapping_paddle_strikes_the_ground_but_a_toppling_pole_does_not():
     assert fall.fitness == 0.0
 
 
+def test_a_strike_must_beat_what_the_creature_s_gaits_already_press():
+    import dataclasses
+
+    request = EvalRequest(task="strike", params={"duration": 2.0})
+    flap = evaluate_genome(creatures.paddler(), request)
+    weakest = flap.details["scenarios"][0]["weakest_blow_body_weights"]
+    # the same blows from a creature that already walks that hard are no strike
+    walker = dataclasses.replace(creatures.paddler(), gait_peak=weakest)
+    again = evaluate_genome(walker, request)
+    assert flap.fitness > 0.0 and again.fitness == 0.0
+    assert again.details["scenarios"][0]["gait_body_weights"] == weakest
+
+
 def test_move_to_light_includes_a_light_that_moves_and_stops():
     ev = evaluate_genome(SEEKER, EvalRequest(task="move_to_light",
                                              params={"duration": 2.0, "stop_after": 1.0}))

@@ -36,7 +36,7 @@ from esp.genome.types import (
 
 _TOP_REQUIRED = {"schema", "root", "segments"}
 _TOP_OPTIONAL = {"joints", "muscles", "photoreceptors", "brain", "skills", "pandemonium",
-                 "locomotion_direction"}
+                 "locomotion_direction", "gait_peak"}
 
 
 def _vec(v) -> list[float]:
@@ -44,8 +44,9 @@ def _vec(v) -> list[float]:
 
 
 def genome_to_dict(g: Genome) -> dict:
-    """A JSON-ready dict holding every field of the genome (defaults written out)."""
-    return {
+    """A JSON-ready dict holding every field of the genome (defaults written out, except
+    gait_peak, absent until measured)."""
+    out = {
         "schema": SCHEMA_VERSION,
         "root": g.root,
         "segments": [
@@ -85,6 +86,9 @@ def genome_to_dict(g: Genome) -> dict:
         "locomotion_direction": None if g.locomotion_direction is None
         else _vec(g.locomotion_direction),
     }
+    if g.gait_peak is not None:  # measured once, before STRIKE; absent before that
+        out["gait_peak"] = float(g.gait_peak)
+    return out
 
 
 class _Reader:
@@ -272,9 +276,13 @@ def genome_from_dict(data: Any, source: str = "<genome>",
     direction = top.get("locomotion_direction")
     if direction is not None:
         direction = r.vec(direction, "locomotion_direction", 2, None, nonzero=True)
+    gait_peak = top.get("gait_peak")
+    if gait_peak is not None:
+        gait_peak = r.number(gait_peak, "gait_peak", (0.0, 1000.0))
     return Genome(root=root, segments=tuple(segments), joints=tuple(joints),
                   muscles=tuple(muscles), photoreceptors=tuple(receptors), brain=tuple(brain),
-                  skills=skills, pandemonium=pandemonium, locomotion_direction=direction)
+                  skills=skills, pandemonium=pandemonium, locomotion_direction=direction,
+                  gait_peak=gait_peak)
 
 
 _REF_KIND = {"muscle": "muscle", "muscle_length": "muscle", "photoreceptor": "photoreceptor"}

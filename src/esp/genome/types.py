@@ -143,6 +143,9 @@ class Genome:
 
     locomotion_direction: unit (x, y) in the root segment's frame, the way the creature
       travels when FORWARD LOCOMOTION is active; None until measured.
+    gait_peak: the hardest the creature presses the floor (body weights, averaged over
+      50 ms) with any skill it had before STRIKE, each held on alone; a strike must beat
+      it (esp.tasks.strike, esp.tasks.fight); None until measured.
     skills / pandemonium: filled in by the ESP method; empty for a plain creature.
     """
 
@@ -155,6 +158,7 @@ class Genome:
     skills: tuple[Skill, ...] = ()
     pandemonium: tuple[tuple[str, ...], ...] = ()
     locomotion_direction: tuple[float, float] | None = None
+    gait_peak: float | None = None
 
     def segment(self, segment_id: int) -> Segment:
         for s in self.segments:

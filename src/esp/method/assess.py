@@ -41,6 +41,13 @@ def _reached(info, key, limit):
 
 
 IMPACT = FightParams().impact_ratio  # body weights: ATTACK's "sufficiently strong"
+MARGIN = FightParams().impact_margin  # ... and this much above the creature's gaits
+
+
+def _counted_blow(i: dict) -> bool:
+    level = max(IMPACT, i.get("gait_body_weights", 0.0) + MARGIN)
+    blow = i["weakest_blow_body_weights"]
+    return blow >= level and blow >= i["passive_body_weights"] + 1.0
 
 CRITERIA: dict[str, Criterion] = {
     "forward": Criterion(text="travels at least 1 body length per second",
@@ -60,10 +67,9 @@ CRITERIA: dict[str, Criterion] = {
     "move_to_light": Criterion(text="comes within one body length of the light",
                                test=lambda i: i["closest_body_lengths"] <= 1.0),
     "strike": Criterion(
-        text=f"a blow ATTACK counts (at least {IMPACT:g} body weights over 50 ms) in every "
-             "second, 1 body weight more than its twins produce",
-        test=lambda i: i["weakest_blow_body_weights"] >= IMPACT
-        and i["weakest_blow_body_weights"] >= i["passive_body_weights"] + 1.0),
+        text=f"a blow ATTACK counts (at least {IMPACT:g} body weights over 50 ms, and "
+             f"{MARGIN:g} more than its gaits press) in every second, 1 body weight more "
+             "than its twins produce", test=_counted_blow),
     "attack": Criterion(
         text="first strong impact within one body length of the target; none in the dark",
         test=lambda i: (not i["impact"]) if i.get("dark")

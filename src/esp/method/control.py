@@ -66,6 +66,26 @@ def measure_locomotion_direction(genome: Genome, skill: str, params: Mapping | N
     return (math.cos(angle), math.sin(angle))
 
 
+def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int = 0
+                      ) -> float | None:
+    """The hardest the creature presses the floor with any of its skills held at 1 alone
+    (body weights, averaged over 50 ms, the largest over the strike task's floors:
+    `params` are STRIKE's); None for a creature with no skills or whose rollouts fail."""
+    from esp.tasks.strike import body_weight
+
+    request = EvalRequest(task="strike", params=dict(params or {}), seed=seed)
+    _, _, scenarios, built, brain = prepare(genome, request)
+    peaks = []
+    for skill in genome.skills:
+        for scenario in scenarios:
+            result = run_scenario(built, brain, scenario,
+                                  drive=drive_nodes(genome, {skill.name: 1.0}))
+            if result.failure:
+                return None
+            peaks.append(float(result.max_floor_force) / body_weight(built))
+    return max(peaks, default=None)
+
+
 def locomotion_heading(root_quat: np.ndarray, direction: tuple[float, float]) -> np.ndarray:
     """World heading (rad) of the locomotion direction at each frame's root pose."""
     return root_x_heading(root_quat) + math.atan2(direction[1], direction[0])

@@ -33,7 +33,7 @@ from esp.evolve.population import Variation, eval_seed
 from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_to_dict
 from esp.genome.codec import genome_from_dict, genome_to_dict, save_genome
 from esp.genome.mutate import Permissions
-from esp.method.control import evaluate_driven, measure_locomotion_direction
+from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
 from esp.method.encapsulate import encapsulate
 from esp.method.syllabus import SkillSpec, Syllabus, syllabus_from_dict, syllabus_to_dict
 from esp.store.db import RunStore, kill_point
@@ -99,6 +99,19 @@ def permissions(skill: SkillSpec, syllabus: Syllabus) -> Permissions:
     return Permissions(body=skill.allow.body, muscles=skill.allow.muscles,
                        photoreceptors=skill.allow.photoreceptors, uses=tuple(skill.uses),
                        mirrored=mirrored)
+
+
+def _with_gait_peak(doc: dict, settings: EvolutionSettings) -> dict:
+    """The stage's start creature with its gait peak measured (once: a resumed run finds
+    it already there), so STRIKE and ATTACK ask for blows above what it walks with."""
+    genome = genome_from_dict(doc, "<run>")
+    if genome.gait_peak is not None or not genome.skills:
+        return doc
+    peak = measure_gait_peak(genome, settings.params_at(0), eval_seed(settings.seed))
+    if peak is None:
+        return doc
+    return json.loads(json.dumps(genome_to_dict(replace(genome, gait_peak=peak)),
+                                 sort_keys=True))
 
 
 def known_skills(plan: RunPlan) -> tuple[str, ...]:
@@ -217,6 +230,8 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             seed_doc = done.genome
             summary.append({"skill": skill.name, "fitness": done.fitness})
             continue
+        if skill.task == "strike" and seed_doc is not None:
+            seed_doc = _with_gait_peak(seed_doc, stage_settings(plan, i, 1))
         results = []
         for a in range(1, skill.attempts + 1):
             settings = stage_settings(plan, i, a)

@@ -10,7 +10,9 @@ ATTACK (4 directions: ATTACK_ANGLES; a vulnerable disc `distance` away): "distan
 the target when the first sufficiently strong ground impact occurs (with a penalty for
 producing such an impact when the scene contains no light)". An impact is the first
 measured physics step whose floor force, averaged over 50 ms (esp.sim.rollout), reaches
-`impact_ratio` W: the blow of a full-marks STRIKE, above what walking gaits press.
+the creature's impact level max(impact_ratio, gait_peak + impact_margin) W: the blow of
+a full-marks STRIKE, above anything its gaits press (genome.gait_peak, measured before
+STRIKE; without it, impact_ratio alone).
     score    = clip(1 - d_impact / d0, 0, 1)     d0 at the start; without an impact
                approach_credit * clip(1 - d_closest / d0, 0, 1) (0 by default: shaping
                may set it for early generations, so approaching pays before striking does)
@@ -36,7 +38,7 @@ so one perfect worse-score is worth more than perfect better-scores everywhere.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -59,7 +61,9 @@ class FightParams:
     early: seconds in which coming closer or turning the wrong way is penalised;
     wrong_weight: the weight of those penalties (RETREAT).
     approach_credit: shaping for ATTACK: the share of the approach a lit run with no
-    impact earns (0: the task as the paper states it, no impact scores 0)."""
+    impact earns (0: the task as the paper states it, no impact scores 0).
+    impact_margin: body weights above the creature's gait peak (genome.gait_peak) that
+    an impact must reach, when that is above impact_ratio (ATTACK)."""
 
     duration: float = 12.0
     settle: float = 1.0
@@ -70,6 +74,15 @@ class FightParams:
     early: float = 2.0
     wrong_weight: float = 1.0
     approach_credit: float = 0.0
+    impact_margin: float = 1.0
+
+
+def impact_level(params, genome) -> float:
+    """Body weights a ground impact must reach for this creature: above its gaits."""
+    gait = getattr(genome, "gait_peak", None)
+    if gait is None:
+        return params.impact_ratio
+    return max(params.impact_ratio, float(gait) + params.impact_margin)
 
 
 def target_scenario(params, kind: str, angle: float, distance: float | None = None,
@@ -104,7 +117,7 @@ def attack_score(params, scenario, result, built, twins) -> tuple[float, dict]:
     length = max(float(built.plan.body_length), 1e-6)
     slack = (twins or {}).get("slack")
     passive = bool(slack is not None
-                   and slack.max_floor_force >= params.impact_ratio * body_weight(built))
+                   and slack.max_floor_force >= scenario.impact_ratio * body_weight(built))
     if scenario.info.get("dark"):
         hit = result.impact_step is not None and not passive
         return (-params.dark_penalty if hit else 0.0), {"impact": hit, "dark": True}
@@ -116,6 +129,7 @@ def attack_score(params, scenario, result, built, twins) -> tuple[float, dict]:
         closest = min(edge_distance(c, scenario) for c in np.asarray(result.com)[start:])
         fitness = params.approach_credit * attack_fitness(closest, d0)
     return fitness, {"impact": d_hit is not None, "passive_impact": passive,
+                     "impact_level_body_weights": scenario.impact_ratio,
                      "start_distance": d0, "impact_distance": d_hit,
                      "impact_body_lengths": None if d_hit is None else d_hit / length,
                      "destroyed": result.destroyed}
@@ -176,7 +190,9 @@ class _Targeted(Task):
     Params = FightParams
 
     def adapt(self, params, scenarios, genome, plan):
-        return face_locomotion(scenarios, genome, plan)
+        level = impact_level(params, genome)
+        return [replace(s, impact_ratio=level) if s.impact_ratio > 0 else s
+                for s in face_locomotion(scenarios, genome, plan)]
 
 
 @register_task

@@ -12,21 +12,23 @@ W = m g, so the strike is counted in body weights beyond that, less what its twi
 toppling or bouncing:
     peak_k   = largest averaged floor force in part k / W
     strike   = min_k peak_k
-    passive  = max(1, the twins' largest peak)
+    passive  = max(1, the twins' largest peak, genome.gait_peak)
     fitness  = clip((strike - passive) / full_strike, 0, 1)
 so standing still scores 0, and a blow `full_strike` body weights beyond anything the
-body does without working its muscles, in every part, scores 1. Full marks (1 + 2 = 3 W
-for a body that falls no harder than it weighs) meet ATTACK's impact level
-(esp.tasks.fight, impact_ratio 3): a creature that masters STRIKE has the blow ATTACK
-asks for within one part of switching it on. Measured on evolved creatures over 50 ms:
-MOVE TO LIGHT gaits press 1.9 to 2.8 W, repeatable strikes 3.0 to 3.9 W, so 3 W is
-where a blow and a step part (some FORWARD LOCOMOTION gaits slam harder, up to 4.5 W:
-for those, walking is striking, and ATTACK must approach some other way).
+body does without working its muscles, or does with the skills it already has, in
+every part, scores 1. Full marks meet ATTACK's impact level (esp.tasks.fight:
+max(impact_ratio, gait_peak + impact_margin), 3 W for a light-footed creature): a
+creature that masters STRIKE has the blow ATTACK asks for within one part of switching
+it on. `gait_peak` (measured by the ESP method before the STRIKE stage,
+esp.method.control.measure_gait_peak) is there because gaits differ: seed 1's MOVE TO
+LIGHT pressed 1.9 to 2.8 W over 50 ms, seed 2's FORWARD LOCOMOTION 3.9 to 4.5 W, so for
+that creature every step was a 3 W "strike", STRIKE scored 0.98 by walking and ATTACK's
+first impact came within a step of the start, wherever the disc was.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -70,17 +72,24 @@ class Strike(Task):
     def scenarios(self, params: StrikeParams, rng: np.random.Generator):
         return flat_ground(params)
 
+    def adapt(self, params, scenarios, genome, plan):
+        gait = getattr(genome, "gait_peak", None)
+        if gait is None:
+            return scenarios
+        return [replace(s, info={**s.info, "gait_peak": float(gait)}) for s in scenarios]
+
     def score(self, params: StrikeParams, scenario: Scenario, result, built, twins=None):
         weight = body_weight(built)
         peaks = part_peaks(result, scenario.settle, max(1, int(params.blows))) / weight
         passive = max((float(t.max_floor_force) / weight for t in (twins or {}).values()),
                       default=0.0)
+        gait = float(scenario.info.get("gait_peak", 0.0))
         strike = float(peaks.min())
-        fitness = strike_fitness(strike, passive, params.full_strike)
+        fitness = strike_fitness(strike, max(passive, gait), params.full_strike)
         return fitness, {"peak_body_weights": float(result.max_floor_force) / weight,
                          "weakest_blow_body_weights": strike,
                          "blows_body_weights": [float(p) for p in peaks],
-                         "passive_body_weights": passive}
+                         "passive_body_weights": passive, "gait_body_weights": gait}
 
 
 def part_peaks(result, settle: float, parts: int) -> np.ndarray:
