@@ -27,7 +27,7 @@ from esp.tasks.light import (
     move_fitness,
     start_heading,
 )
-from esp.tasks.strike import strike_fitness
+from esp.tasks.strike import StrikeParams, strike_fitness
 
 SEEKER = load_genome(Path(__file__).parents[2] / "zoo" / "light_seeker.json")
 
@@ -57,6 +57,10 @@ def test_strike_fitness_by_hand():
     assert strike_fitness(3.0, 1.0, 4.0) == pytest.approx(0.5)
     assert strike_fitness(3.0, 2.0, 4.0) == pytest.approx(0.25)  # the twin's fall is off
     assert strike_fitness(0.9, 0.0, 4.0) == 0.0  # standing still
+    # a creature whose gaits press 5 body weights: full marks at 5 + 4, credit from 1
+    assert strike_fitness(9.0, 1.0, 4.0, gait=5.0) == 1.0
+    assert strike_fitness(5.0, 1.0, 4.0, gait=5.0) == pytest.approx(0.5)
+    assert strike_fitness(3.0, 1.0, 4.0, gait=0.5) == pytest.approx(0.5)  # a light step
 
 
 def test_lights_are_placed_from_the_locomotion_direction():
@@ -105,17 +109,20 @@ def test_a_flapping_paddle_strikes_the_ground_but_a_toppling_pole_does_not():
     assert fall.fitness == 0.0
 
 
-def test_a_strike_must_beat_what_the_creature_s_gaits_already_press():
+def test_a_strike_earns_less_from_a_creature_whose_gaits_already_press_as_hard():
     import dataclasses
 
     request = EvalRequest(task="strike", params={"duration": 2.0})
     flap = evaluate_genome(creatures.paddler(), request)
     weakest = flap.details["scenarios"][0]["weakest_blow_body_weights"]
     # the same blows from a creature that already walks that hard are no strike
+    # the same blows from a creature that already walks that hard earn less
     walker = dataclasses.replace(creatures.paddler(), gait_peak=weakest)
     again = evaluate_genome(walker, request)
-    assert flap.fitness > 0.0 and again.fitness == 0.0
-    assert again.details["scenarios"][0]["gait_body_weights"] == weakest
+    figures = again.details["scenarios"][0]
+    assert 0.0 < again.fitness < flap.fitness and figures["gait_body_weights"] == weakest
+    assert again.fitness == pytest.approx(strike_fitness(
+        weakest, figures["passive_body_weights"], StrikeParams().full_strike, weakest))
 
 
 def test_move_to_light_includes_a_light_that_moves_and_stops():

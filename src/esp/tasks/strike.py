@@ -12,11 +12,15 @@ W = m g, so the strike is counted in body weights beyond that, less what its twi
 toppling or bouncing:
     peak_k   = largest averaged floor force in part k / W
     strike   = min_k peak_k
-    passive  = max(1, the twins' largest peak, genome.gait_peak)
-    fitness  = clip((strike - passive) / full_strike, 0, 1)
+    passive  = max(1, the twins' largest peak)
+    top      = max(passive, genome.gait_peak) + full_strike
+    fitness  = clip((strike - passive) / (top - passive), 0, 1)
 so standing still scores 0, and a blow `full_strike` body weights beyond anything the
-body does without working its muscles, or does with the skills it already has, in
-every part, scores 1. Full marks meet ATTACK's impact level (esp.tasks.fight:
+body does without working its muscles, and beyond what it does with the skills it
+already has, in every part, scores 1. The score rises from the passive level, not from
+the gait peak: with 0 below the gait peak, a first STRIKE generation of a hard-stepping
+creature (seed 2, gait peak 4.95) scored 0 to the last individual for 2 x 40
+generations. Full marks meet ATTACK's impact level (esp.tasks.fight:
 max(impact_ratio, gait_peak + impact_margin), 3 W for a light-footed creature): a
 creature that masters STRIKE has the blow ATTACK asks for within one part of switching
 it on. `gait_peak` (measured by the ESP method before the STRIKE stage,
@@ -56,11 +60,16 @@ def body_weight(built) -> float:
     return float(built.model.body_subtreemass[built.root_body]) * gravity
 
 
-def strike_fitness(peak: float, passive: float, full_strike: float) -> float:
-    """clip((peak - max(1, passive)) / full_strike, 0, 1), forces in body weights."""
+def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
+                   ) -> float:
+    """clip((peak - floor) / (max(floor, gait) + full_strike - floor), 0, 1) with
+    floor = max(1, passive), forces in body weights: 0 at what the body does without
+    its muscles, 1 at `full_strike` beyond that and beyond its gait peak."""
     if full_strike <= 0:
         return 0.0
-    return float(np.clip((peak - max(1.0, passive)) / full_strike, 0.0, 1.0))
+    floor = max(1.0, passive)
+    top = max(floor, gait) + full_strike
+    return float(np.clip((peak - floor) / (top - floor), 0.0, 1.0))
 
 
 @register_task
@@ -85,7 +94,7 @@ class Strike(Task):
                       default=0.0)
         gait = float(scenario.info.get("gait_peak", 0.0))
         strike = float(peaks.min())
-        fitness = strike_fitness(strike, max(passive, gait), params.full_strike)
+        fitness = strike_fitness(strike, passive, params.full_strike, gait)
         return fitness, {"peak_body_weights": float(result.max_floor_force) / weight,
                          "weakest_blow_body_weights": strike,
                          "blows_body_weights": [float(p) for p in peaks],
