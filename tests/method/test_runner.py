@@ -145,7 +145,7 @@ def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
 
     from esp.genome.codec import genome_to_dict
     from esp.method.control import measure_gait_peak
-    from esp.method.runner import _with_gait_peak, stage_settings
+    from esp.method.runner import _rivals, _with_gait_peak, stage_settings
 
     plan = RunPlan(syllabus=load_syllabus("paper"))
     strike = next(i for i, k in enumerate(plan.syllabus.skills) if k.task == "strike")
@@ -158,3 +158,8 @@ def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
     assert peak == measure_gait_peak(walker, settings.params_at(0))
     assert peak > 1.0
     assert _with_gait_peak(doc, settings) == doc  # measured once; a resumed run keeps it
+    # The paper syllabus measures the gait a strike must stand out from: MOVE TO LIGHT's,
+    # STRIKE's pandemonium rival, the approach ATTACK makes.
+    assert _rivals(plan.syllabus, "STRIKE") == ("MOVE TO LIGHT",)
+    approach = _with_gait_peak(genome_to_dict(walker), settings, ("MOVE TO LIGHT",))
+    assert 1.0 < approach["gait_peak"] <= peak

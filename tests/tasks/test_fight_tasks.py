@@ -109,7 +109,7 @@ def test_an_impact_must_beat_the_creature_s_own_gait_peak():
     stomper = dataclasses.replace(creatures.paddler(), gait_peak=1.0)
     ev = evaluate_genome(stomper, request)
     assert not any(s["impact"] for s in ev.details["scenarios"])
-    assert all(s["impact_level_body_weights"] == pytest.approx(2.0)
+    assert all(s["impact_level_body_weights"] == pytest.approx(1.5)
                for s in ev.details["scenarios"][:-1])
     # A light-footed creature (gait peak + margin under impact_ratio) keeps impact_ratio.
     light = evaluate_genome(dataclasses.replace(stomper, gait_peak=0.01), request)

@@ -16,7 +16,7 @@ into a world heading at any frame, which is what the light tasks steer by.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -66,17 +66,24 @@ def measure_locomotion_direction(genome: Genome, skill: str, params: Mapping | N
     return (math.cos(angle), math.sin(angle))
 
 
-def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int = 0
-                      ) -> float | None:
-    """The hardest the creature presses the floor with any of its skills held at 1 alone
-    (body weights, averaged over 50 ms, the largest over the strike task's floors:
-    `params` are STRIKE's); None for a creature with no skills or whose rollouts fail."""
+GAIT_SECONDS = 10.0  # long enough for a gait's hardest step, not just its first ones
+
+
+def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int = 0,
+                      skills: Sequence[str] | None = None) -> float | None:
+    """The hardest the creature presses the floor with any of `skills` (default: all it
+    has) held at 1 alone for GAIT_SECONDS: body weights, averaged over 50 ms, the
+    largest over the strike task's floors (`params` are STRIKE's). None for a creature
+    with none of those skills or whose rollouts fail."""
     from esp.tasks.strike import body_weight
 
-    request = EvalRequest(task="strike", params=dict(params or {}), seed=seed)
+    request = EvalRequest(task="strike", params={**dict(params or {}),
+                                                 "duration": GAIT_SECONDS}, seed=seed)
     _, _, scenarios, built, brain = prepare(genome, request)
     peaks = []
     for skill in genome.skills:
+        if skills is not None and skill.name not in skills:
+            continue
         for scenario in scenarios:
             result = run_scenario(built, brain, scenario,
                                   drive=drive_nodes(genome, {skill.name: 1.0}))

@@ -101,13 +101,22 @@ def permissions(skill: SkillSpec, syllabus: Syllabus) -> Permissions:
                        mirrored=mirrored)
 
 
-def _with_gait_peak(doc: dict, settings: EvolutionSettings) -> dict:
-    """The stage's start creature with its gait peak measured (once: a resumed run finds
-    it already there), so STRIKE and ATTACK ask for blows above what it walks with."""
+def _rivals(syllabus: Syllabus, name: str) -> tuple[str, ...] | None:
+    """The skills in a pandemonium group with `name`, or None if it is in none."""
+    out = [k for group in syllabus.pandemonium if name in group for k in group if k != name]
+    return tuple(out) or None
+
+
+def _with_gait_peak(doc: dict, settings: EvolutionSettings,
+                    gaits: Sequence[str] | None = None) -> dict:
+    """The STRIKE stage's start creature with its gait peak measured (once: a resumed
+    run finds it already there), so STRIKE and ATTACK ask for blows above what it walks
+    with. `gaits`: the skills a strike must stand out from, STRIKE's pandemonium rivals
+    (MOVE TO LIGHT in the paper syllabus: ATTACK approaches with it); default all."""
     genome = genome_from_dict(doc, "<run>")
     if genome.gait_peak is not None or not genome.skills:
         return doc
-    peak = measure_gait_peak(genome, settings.params_at(0), eval_seed(settings.seed))
+    peak = measure_gait_peak(genome, settings.params_at(0), eval_seed(settings.seed), gaits)
     if peak is None:
         return doc
     return json.loads(json.dumps(genome_to_dict(replace(genome, gait_peak=peak)),
@@ -231,7 +240,8 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             summary.append({"skill": skill.name, "fitness": done.fitness})
             continue
         if skill.task == "strike" and seed_doc is not None:
-            seed_doc = _with_gait_peak(seed_doc, stage_settings(plan, i, 1))
+            seed_doc = _with_gait_peak(seed_doc, stage_settings(plan, i, 1),
+                                       _rivals(syllabus, skill.name))
         results = []
         for a in range(1, skill.attempts + 1):
             settings = stage_settings(plan, i, a)

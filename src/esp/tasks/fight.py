@@ -74,7 +74,7 @@ class FightParams:
     early: float = 2.0
     wrong_weight: float = 1.0
     approach_credit: float = 0.0
-    impact_margin: float = 1.0
+    impact_margin: float = 0.5
 
 
 def impact_level(params, genome) -> float:

@@ -16,11 +16,11 @@ toppling or bouncing:
     top      = max(passive, genome.gait_peak) + full_strike
     fitness  = clip((strike - passive) / (top - passive), 0, 1)
 so standing still scores 0, and a blow `full_strike` body weights beyond anything the
-body does without working its muscles, and beyond what it does with the skills it
-already has, in every part, scores 1. The score rises from the passive level, not from
-the gait peak: with 0 below the gait peak, a first STRIKE generation of a hard-stepping
-creature (seed 2, gait peak 4.95) scored 0 to the last individual for 2 x 40
-generations. Full marks meet ATTACK's impact level (esp.tasks.fight:
+body does without working its muscles, and beyond the hardest step of the gait it
+approaches with, in every part, scores 1. The score rises from the passive level, not
+from the gait peak: with 0 below the gait peak, a first STRIKE stage of a
+hard-stepping creature (seed 2, gait peak 4.73) scored 0 to the last individual for
+2 x 40 generations. Full marks meet ATTACK's impact level (esp.tasks.fight:
 max(impact_ratio, gait_peak + impact_margin), 3 W for a light-footed creature): a
 creature that masters STRIKE has the blow ATTACK asks for within one part of switching
 it on. `gait_peak` (measured by the ESP method before the STRIKE stage,
