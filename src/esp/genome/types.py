@@ -144,8 +144,9 @@ class Genome:
     locomotion_direction: unit (x, y) in the root segment's frame, the way the creature
       travels when FORWARD LOCOMOTION is active; None until measured.
     gait_peak: the hardest the creature presses the floor (body weights, averaged over
-      50 ms) with any skill it had before STRIKE, each held on alone; a strike must beat
-      it (esp.tasks.strike, esp.tasks.fight); None until measured.
+      50 ms) with the gait a strike must stand out from (STRIKE's pandemonium rivals,
+      else every skill it had before STRIKE), each held on alone; a strike must beat it
+      (esp.tasks.strike, esp.tasks.fight); None until measured.
     skills / pandemonium: filled in by the ESP method; empty for a plain creature.
     """
 
