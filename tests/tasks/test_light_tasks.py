@@ -30,6 +30,7 @@ from esp.tasks.light import (
 from esp.tasks.strike import StrikeParams, strike_fitness
 
 SEEKER = load_genome(Path(__file__).parents[2] / "zoo" / "light_seeker.json")
+SEEKER_LENGTH = express(SEEKER).body_length
 
 
 def test_scenario_counts_are_the_papers():
@@ -130,6 +131,28 @@ def test_move_to_light_includes_a_light_that_moves_and_stops():
                                              params={"duration": 2.0, "stop_after": 1.0}))
     names = [s["scenario"] for s in ev.details["scenarios"]]
     assert len(names) == 6 and names[-1].startswith("moving light")
+
+
+def test_move_to_light_pays_half_for_the_approach_made_by_reach_by():
+    # The light seeker creeps: at half time it is further from the light than at the end.
+    def run(reach_by):
+        ev = evaluate_genome(SEEKER, EvalRequest(task="move_to_light", params={
+            "duration": 6.0, "moving": 0.0, "reach_by": reach_by}))
+        return ev.fitness, ev.details["scenarios"]
+
+    end_only, scenes = run(1.0)
+    early, scenes_early = run(0.5)
+    catch = SEEKER_LENGTH
+    for s in scenes:  # reach_by 1: the end counted twice, the old formula
+        assert s["reach_by_body_lengths"] == pytest.approx(s["final_body_lengths"])
+        assert s["score"] == pytest.approx(move_fitness(
+            s["start_distance"], s["final_distance"], s["passive_gain"], catch))
+    for s in scenes_early:
+        by = s["reach_by_body_lengths"] * catch
+        assert s["score"] == pytest.approx(0.5 * (
+            move_fitness(s["start_distance"], by, s["passive_gain"], catch)
+            + move_fitness(s["start_distance"], s["final_distance"], s["passive_gain"], catch)))
+    assert 0.0 < early < end_only
 
 
 def test_a_single_blow_is_no_strike_the_weakest_part_counts():

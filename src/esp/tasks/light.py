@@ -21,9 +21,13 @@ FROM_ANGLES; "a fitness term to discourage an initial wrong-direction turn"):
     score    = clip(mean_t aim(t) - max(0, twins' score) - wrong_weight * wrong / (pi/2), 0, 1)
 MOVE TO LIGHT (5 runs at 5 relative angles: MOVE_ANGLES; plus, with `moving = 1`, a
 light that moves along a curving path for `stop_after` seconds and then stops):
-    d0, d_end = horizontal distance from the centre of mass to the light's final place
-                at measurement start and at the end; catch = one body length
-    score    = clip((d0 - max(d_end, catch) - max(0, twins' gain)) / (d0 - catch), 0, 1)
+    d(t)     = horizontal distance from the centre of mass to the light's final place;
+               d0 at measurement start, catch = one body length
+    p(d)     = clip((d0 - max(d, catch) - max(0, twins' gain)) / (d0 - catch), 0, 1)
+    score    = (p(d at reach_by of the measured time) + p(d at the end)) / 2
+    With reach_by < 1 only a creature that has arrived by then, and stays, earns full
+    marks: held-out lights are further away in the same time, so training asks for
+    speed to spare (the paper syllabus: reach_by 0.7, for lights 1.4 times as far).
 What cannot be cheated: the slack and statue twins (esp.tasks.twins) of each scenario
 are scored the same way and subtracted, so toppling towards the light or rotating as
 it falls earns nothing; a creature that does nothing scores 0 in every formula.
@@ -239,7 +243,9 @@ class MoveLightParams:
     """duration, settle: s. distance: m from the start to the light; height: m.
     moving: 1 adds the moving-light scenario (0 leaves it out); stop_after: seconds of
     measured time the moving light travels before it stops; sweep: degrees its path
-    curves round the start point."""
+    curves round the start point. reach_by: the share of the measured time by which the
+    light should be reached: half the score is the approach made by then, half the
+    approach at the end (1: only the end counts)."""
 
     duration: float = 12.0
     settle: float = 1.0
@@ -248,6 +254,7 @@ class MoveLightParams:
     moving: float = 1.0
     stop_after: float = 6.0
     sweep: float = 90.0
+    reach_by: float = 1.0
 
 
 def moving_light(params, start_angle: float = 0.0, sweep: float | None = None,
@@ -266,14 +273,28 @@ def moving_light(params, start_angle: float = 0.0, sweep: float | None = None,
                     info={"angle": start_angle, "distance": d, "moving": 1.0})
 
 
-def approach(result, scenario: Scenario) -> tuple[float, float, float]:
-    """(d0, d_end, d_min): horizontal distance, m, from the centre of mass to the light's
-    (or target's) final position at measurement start, at the end, and the closest."""
+def distances(result, scenario: Scenario) -> np.ndarray:
+    """[F'] horizontal distance, m, from the centre of mass to the light's (or target's)
+    final position at each measured frame."""
     start = measured(result, scenario.settle)
     goal = source_xy(result, scenario, start)[-1]
     com = np.asarray(result.com)[start:, :2]
-    dist = np.hypot(*(com - goal).T)
+    return np.hypot(*(com - goal).T)
+
+
+def approach(result, scenario: Scenario) -> tuple[float, float, float]:
+    """(d0, d_end, d_min): distances (see `distances`) at measurement start, at the end,
+    and the closest."""
+    dist = distances(result, scenario)
     return float(dist[0]), float(dist[-1]), float(dist.min())
+
+
+def distance_at(result, scenario: Scenario, share: float) -> float:
+    """The distance (see `distances`) once `share` of the measured time has passed."""
+    times = np.asarray(result.times)[measured(result, scenario.settle):]
+    dist = distances(result, scenario)
+    when = times[0] + share * (times[-1] - times[0])
+    return float(dist[min(int(np.searchsorted(times, when - 1e-9)), len(dist) - 1)])
 
 
 def move_fitness(d0: float, d_end: float, passive_gain: float, catch: float) -> float:
@@ -302,17 +323,21 @@ class MoveToLight(Task):
         return face_locomotion(scenarios, genome, plan)
 
     def needs_twins(self, params, scenario, result) -> bool:
-        # No distance closed, no score, whatever the twins do (they only subtract).
-        d0, d_end, _ = approach(result, scenario)
-        return d0 - d_end > 0.0
+        # Never closer than at the start, no score, whatever the twins do (they only
+        # subtract).
+        d0, _, d_min = approach(result, scenario)
+        return d0 - d_min > 0.0
 
     def score(self, params, scenario, result, built, twins=None):
         length = max(float(built.plan.body_length), 1e-6)
         d0, d_end, d_min = approach(result, scenario)
         passive = max((approach(t, scenario)[0] - approach(t, scenario)[1]
                        for t in (twins or {}).values()), default=0.0)
-        fitness = move_fitness(d0, d_end, passive, length)
+        d_by = distance_at(result, scenario, params.reach_by)
+        fitness = 0.5 * (move_fitness(d0, d_by, passive, length)
+                         + move_fitness(d0, d_end, passive, length))
         return fitness, {"start_distance": d0, "final_distance": d_end,
                          "closest_body_lengths": d_min / length,
-                         "final_body_lengths": d_end / length, "passive_gain": passive}
+                         "final_body_lengths": d_end / length,
+                         "reach_by_body_lengths": d_by / length, "passive_gain": passive}
 
