@@ -5,6 +5,7 @@ silences it, and no genome operator ever alters a locked part."""
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import method_creatures as mc
 import numpy as np
@@ -16,7 +17,13 @@ from esp.brain.compile import compile_brain
 from esp.brain.reference import ReferenceBrain
 from esp.genome.codec import validate
 from esp.genome.crossover import crossover, graft
-from esp.genome.mutate import MutationRates, Permissions, locked_parts, mutate
+from esp.genome.mutate import (
+    EYE_PAIR_ELEVATION,
+    MutationRates,
+    Permissions,
+    locked_parts,
+    mutate,
+)
 from esp.genome.random import random_genome
 from esp.genome.sync import phenotype_refs
 from esp.method.encapsulate import encapsulate, gate_ids
@@ -216,6 +223,8 @@ def test_a_stage_that_uses_two_mirror_skills_gets_mirrored_eyes_one_per_skill():
         d1, d2 = (np.asarray(r.direction) for r in new)
         assert d1 @ across == pytest.approx(-(d2 @ across))
         assert d1 - (d1 @ across) * across == pytest.approx(d2 - (d2 @ across) * across)
+        low, high = (math.sin(math.radians(e)) for e in EYE_PAIR_ELEVATION)
+        assert low <= d1[2] <= high and d1[2] == pytest.approx(d2[2])  # along the ground
         readers = [{n.id for n in child.brain if any(
             e.ref is not None and e.ref.gene == r.id and e.id in n.inputs
             for e in child.brain)} for r in new]

@@ -133,6 +133,19 @@ def test_move_to_light_includes_a_light_that_moves_and_stops():
     assert len(names) == 6 and names[-1].startswith("moving light")
 
 
+def test_move_to_light_spreads_its_lights_over_distances_mirror_angles_opposite():
+    from esp.tasks.light import MoveLightParams, MoveToLight
+
+    rng = np.random.default_rng(0)
+    spread = MoveToLight().scenarios(MoveLightParams(distance_spread=0.2, moving=0.0), rng)
+    got = {s.info["angle"]: s.info["distance"] for s in spread}
+    assert got == pytest.approx({0.0: 2.5, 72.0: 2.0, -72.0: 3.0, 144.0: 3.0, -144.0: 2.0})
+    for s in spread:  # the light really is there
+        assert np.hypot(*s.scene.lights[0].position[:2]) == pytest.approx(s.info["distance"])
+    plain = MoveToLight().scenarios(MoveLightParams(moving=0.0), rng)
+    assert {s.info["distance"] for s in plain} == {2.5}
+
+
 def test_move_to_light_pays_half_for_the_approach_made_by_reach_by():
     # The light seeker creeps: at half time it is further from the light than at the end.
     def run(reach_by):

@@ -12,6 +12,7 @@ same child out.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, fields, replace
 
@@ -343,6 +344,10 @@ def op_add_photoreceptor(g, rng, perms, limits):
     return g
 
 
+# Degrees above the root's horizontal plane that a new eye pair may face.
+EYE_PAIR_ELEVATION = (-20.0, 20.0)
+
+
 def _add_eye_pair(g: Genome, rng, sigmas: tuple[int, int], limits) -> Genome:
     """Two eyes on the root segment, mirror images about the vertical plane of the
     locomotion direction, each wired into the sigma node of one of two mirror-image
@@ -350,8 +355,14 @@ def _add_eye_pair(g: Genome, rng, sigmas: tuple[int, int], limits) -> Genome:
     twin the other, and pandemonium lets the brighter side win). One eye at a time,
     evolution had to find a second eye on the other side wired to the other turn
     before either was worth much: a TURN TO LIGHT stage ended with two unrelated eyes
-    and reached a heading error under 30 degrees one time in three on held-out lights."""
-    direction = np.asarray(random_unit(rng))
+    and reached a heading error under 30 degrees one time in three on held-out lights.
+    The pair looks along the ground, where the lights are (EYE_PAIR_ELEVATION): of
+    uniformly random directions, seed 2's pairs faced 30 and 59 degrees up and lost a
+    light ahead at ground level whenever the walking body pitched."""
+    azimuth = rng.uniform(-math.pi, math.pi)
+    elevation = math.radians(rng.uniform(*EYE_PAIR_ELEVATION))
+    direction = np.array([math.cos(elevation) * math.cos(azimuth),
+                          math.cos(elevation) * math.sin(azimuth), math.sin(elevation)])
     lx, ly = g.locomotion_direction or (1.0, 0.0)
     across = np.array([-ly, lx, 0.0]) / max(float(np.hypot(lx, ly)), 1e-9)
     mirrored = direction - 2.0 * float(direction @ across) * across

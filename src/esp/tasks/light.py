@@ -19,8 +19,9 @@ FROM_ANGLES; "a fitness term to discourage an initial wrong-direction turn"):
     wrong    = largest heading change the wrong way (towards the light's side) in the
                first `early` seconds, radians
     score    = clip(mean_t aim(t) - max(0, twins' score) - wrong_weight * wrong / (pi/2), 0, 1)
-MOVE TO LIGHT (5 runs at 5 relative angles: MOVE_ANGLES; plus, with `moving = 1`, a
-light that moves along a curving path for `stop_after` seconds and then stops):
+MOVE TO LIGHT (5 runs at 5 relative angles: MOVE_ANGLES, at distances spread by
+`distance_spread`; plus, with `moving = 1`, a light that moves along a curving path for
+`stop_after` seconds and then stops):
     d(t)     = horizontal distance from the centre of mass to the light's final place;
                d0 at measurement start, catch = one body length
     p(d)     = clip((d0 - max(d, catch) - max(0, twins' gain)) / (d0 - catch), 0, 1)
@@ -50,6 +51,9 @@ TO_ANGLES = (45.0, 135.0, -135.0, -45.0)
 FROM_ANGLES = (0.0, 10.0, -10.0, 20.0, -20.0, 35.0, -35.0, 55.0, -55.0, 90.0, -90.0,
                135.0, -135.0)
 MOVE_ANGLES = (0.0, 72.0, -72.0, 144.0, -144.0)
+# Each MOVE TO LIGHT light's distance: distance * (1 + distance_spread * k); mirror
+# angles get opposite k, so neither side is always the near one.
+MOVE_SPREAD = (0.0, -1.0, 1.0, 1.0, -1.0)
 
 
 # -- geometry ----------------------------------------------------------------------------
@@ -245,7 +249,10 @@ class MoveLightParams:
     measured time the moving light travels before it stops; sweep: degrees its path
     curves round the start point. reach_by: the share of the measured time by which the
     light should be reached: half the score is the approach made by then, half the
-    approach at the end (1: only the end counts)."""
+    approach at the end (1: only the end counts). distance_spread: s > 0 places the
+    fixed lights at `distance` times MOVE_SPREAD (1, 1 - s, 1 + s, 1 + s, 1 - s), one
+    factor per MOVE_ANGLES entry, so brightness alone cannot say how far away or how
+    well ahead a light is."""
 
     duration: float = 12.0
     settle: float = 1.0
@@ -255,6 +262,7 @@ class MoveLightParams:
     stop_after: float = 6.0
     sweep: float = 90.0
     reach_by: float = 1.0
+    distance_spread: float = 0.0
 
 
 def moving_light(params, start_angle: float = 0.0, sweep: float | None = None,
@@ -314,7 +322,9 @@ class MoveToLight(Task):
     twins = ("slack", "statue")
 
     def scenarios(self, params, rng: np.random.Generator):
-        out = light_scenarios(params, MOVE_ANGLES)
+        s = params.distance_spread
+        out = [light_scenarios(params, (a,), distance=params.distance * (1.0 + s * k))[0]
+               for a, k in zip(MOVE_ANGLES, MOVE_SPREAD, strict=True)]
         if params.moving:
             out.append(moving_light(params))
         return out
