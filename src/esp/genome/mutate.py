@@ -356,9 +356,10 @@ def _add_eye_pair(g: Genome, rng, sigmas: tuple[int, int], limits) -> Genome:
     evolution had to find a second eye on the other side wired to the other turn
     before either was worth much: a TURN TO LIGHT stage ended with two unrelated eyes
     and reached a heading error under 30 degrees one time in three on held-out lights.
-    The pair looks along the ground, where the lights are (EYE_PAIR_ELEVATION): of
-    uniformly random directions, seed 2's pairs faced 30 and 59 degrees up and lost a
-    light ahead at ground level whenever the walking body pitched."""
+    The pair looks along the ground, where the lights are (EYE_PAIR_ELEVATION): drawn
+    from every direction, seed 2's pairs faced 30 degrees up and backwards, and 59
+    degrees up, so a light straight ahead gave them 0.19 at most and its MOVE TO LIGHT
+    walked towards it only now and then."""
     azimuth = rng.uniform(-math.pi, math.pi)
     elevation = math.radians(rng.uniform(*EYE_PAIR_ELEVATION))
     direction = np.array([math.cos(elevation) * math.cos(azimuth),
