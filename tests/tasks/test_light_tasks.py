@@ -30,7 +30,6 @@ from esp.tasks.light import (
 from esp.tasks.strike import StrikeParams, strike_fitness
 
 SEEKER = load_genome(Path(__file__).parents[2] / "zoo" / "light_seeker.json")
-SEEKER_LENGTH = express(SEEKER).body_length
 
 
 def test_scenario_counts_are_the_papers():
@@ -74,6 +73,34 @@ def test_lights_are_placed_from_the_locomotion_direction():
     assert math.atan2(y, x) == pytest.approx(start_heading(plan) + math.pi / 2)
     assert math.hypot(x, y) == pytest.approx(2.0)
     assert sc.info["locomotion"] == pytest.approx(math.pi / 2)
+
+
+def test_the_scene_is_laid_out_again_from_where_the_creature_faces_at_measurement():
+    # zoo/turns spinning with LEFT TURN through its settle: wherever it ends up facing,
+    # at the first measured frame each light (and ATTACK's disc) lies at its relative
+    # angle and distance from the locomotion heading and the centre of mass.
+    from esp.method.control import drive_nodes
+    from esp.tasks.evaluate import prepare, run_scenario
+    from esp.tasks.fight import FightParams, target_scenario
+    from esp.tasks.light import heading_errors, measured, target_xy
+
+    walker = load_genome(Path(__file__).parents[2] / "zoo" / "turns.json")
+    params = TurnLightParams(distance=2.0, settle=1.5, duration=0.5)
+    scenes = light_scenarios(params, [0.0, 90.0, -135.0])
+    scenes.append(target_scenario(FightParams(settle=1.5, duration=0.5), "disc", 60.0,
+                                  distance=2.0))
+    _, _, _, built, brain = prepare(walker, EvalRequest(task="turn_to_light", params={}))
+    spin = drive_nodes(walker, {"LEFT TURN": 1.0})
+    for sc, angle in zip(face_locomotion(scenes, walker, express(walker)),
+                         (0.0, 90.0, -135.0, 60.0), strict=True):
+        result = run_scenario(built, brain, sc, drive=spin)
+        assert abs(result.scene_turn) > math.radians(20)  # it did turn while settling
+        start = measured(result, sc.settle)
+        assert math.degrees(heading_errors(result, sc)[0]) == pytest.approx(angle, abs=1.0)
+        source = (target_xy(result, sc) if sc.scene.targets
+                  else result.light_positions[start][0][:2])
+        gap = np.hypot(*(np.asarray(source) - np.asarray(result.com[start][:2])))
+        assert gap == pytest.approx(2.0, abs=0.05)
 
 
 def test_the_light_seeker_turns_to_the_light_only_when_its_skill_is_on():
@@ -147,15 +174,19 @@ def test_move_to_light_spreads_its_lights_over_distances_mirror_angles_opposite(
 
 
 def test_move_to_light_pays_half_for_the_approach_made_by_reach_by():
-    # The light seeker creeps: at half time it is further from the light than at the end.
+    # zoo/turns walking straight on (FORWARD LOCOMOTION alone) towards a light 4 m ahead:
+    # at half time it is further away than at the end.
+    walker = load_genome(Path(__file__).parents[2] / "zoo" / "turns.json")
+    catch = express(walker).body_length
+
     def run(reach_by):
-        ev = evaluate_genome(SEEKER, EvalRequest(task="move_to_light", params={
-            "duration": 6.0, "moving": 0.0, "reach_by": reach_by}))
+        ev = evaluate_driven(walker, EvalRequest(task="move_to_light", params={
+            "duration": 4.0, "moving": 0.0, "distance": 4.0, "reach_by": reach_by}),
+            {"FORWARD LOCOMOTION": 1.0})
         return ev.fitness, ev.details["scenarios"]
 
     end_only, scenes = run(1.0)
     early, scenes_early = run(0.5)
-    catch = SEEKER_LENGTH
     for s in scenes:  # reach_by 1: the end counted twice, the old formula
         assert s["reach_by_body_lengths"] == pytest.approx(s["final_body_lengths"])
         assert s["score"] == pytest.approx(move_fitness(
@@ -165,7 +196,9 @@ def test_move_to_light_pays_half_for_the_approach_made_by_reach_by():
         assert s["score"] == pytest.approx(0.5 * (
             move_fitness(s["start_distance"], by, s["passive_gain"], catch)
             + move_fitness(s["start_distance"], s["final_distance"], s["passive_gain"], catch)))
-    assert 0.0 < early < end_only
+    ahead, ahead_early = scenes[0], scenes_early[0]
+    assert ahead["final_distance"] < 0.5 * ahead["start_distance"]  # it walks at the light
+    assert 0.0 < ahead_early["score"] < ahead["score"]
 
 
 def test_a_single_blow_is_no_strike_the_weakest_part_counts():

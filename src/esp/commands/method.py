@@ -92,9 +92,12 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
     handlers["assess"] = cmd_assess
     p = sub.add_parser("collect", help="write a finished syllabus run's stage champions, "
                        "final creature and assessment to a folder (for zoo/)")
-    p.add_argument("run", type=Path)
-    p.add_argument("--out", type=Path, required=True, help="folder to write")
+    p.add_argument("run", type=Path, help="a finished syllabus run (with --rescore: a "
+                   "folder `esp collect` wrote)")
+    p.add_argument("--out", type=Path, help="folder to write")
     p.add_argument("--seed", type=int, default=1, help="assessment seed (angle jitter)")
+    p.add_argument("--rescore", action="store_true", help="score and assess a collected "
+                   "folder's creatures again with today's tasks, in place")
     handlers["collect"] = cmd_collect
 
     core_evolve, core_resume, core_trace = (handlers["evolve"], handlers["resume"],
@@ -339,8 +342,15 @@ def cmd_assess(args: argparse.Namespace) -> int:
 
 
 def cmd_collect(args: argparse.Namespace) -> int:
-    from esp.method.collect import collect
+    from esp.method.collect import collect, rescore
 
+    if args.rescore:
+        report = rescore(args.run)
+        print(f"{len(report['stages'])} stage champions and the final creature scored "
+              f"again; assess.json and README.md rewritten in {args.run}")
+        return 0
+    if args.out is None:
+        raise InputError("<argument>", "out", "give the folder to write (--out DIR)")
     report = collect(args.run, args.out, seed=args.seed)
     print(f"{len(report['stages'])} stage champions, final.json, assess.json and README.md "
           f"written to {args.out}")

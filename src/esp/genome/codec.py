@@ -36,7 +36,7 @@ from esp.genome.types import (
 
 _TOP_REQUIRED = {"schema", "root", "segments"}
 _TOP_OPTIONAL = {"joints", "muscles", "photoreceptors", "brain", "skills", "pandemonium",
-                 "locomotion_direction", "gait_peak"}
+                 "locomotion_direction", "locomotion_axis", "gait_peak"}
 
 
 def _vec(v) -> list[float]:
@@ -86,6 +86,8 @@ def genome_to_dict(g: Genome) -> dict:
         "locomotion_direction": None if g.locomotion_direction is None
         else _vec(g.locomotion_direction),
     }
+    if g.locomotion_axis:  # a roller's axle (y); x, the usual case, is left out
+        out["locomotion_axis"] = int(g.locomotion_axis)
     if g.gait_peak is not None:  # measured once, before STRIKE; absent before that
         out["gait_peak"] = float(g.gait_peak)
     return out
@@ -276,13 +278,14 @@ def genome_from_dict(data: Any, source: str = "<genome>",
     direction = top.get("locomotion_direction")
     if direction is not None:
         direction = r.vec(direction, "locomotion_direction", 2, None, nonzero=True)
+    axis = r.integer(top.get("locomotion_axis", 0), "locomotion_axis", 0, 1)
     gait_peak = top.get("gait_peak")
     if gait_peak is not None:
         gait_peak = r.number(gait_peak, "gait_peak", (0.0, 1000.0))
     return Genome(root=root, segments=tuple(segments), joints=tuple(joints),
                   muscles=tuple(muscles), photoreceptors=tuple(receptors), brain=tuple(brain),
                   skills=skills, pandemonium=pandemonium, locomotion_direction=direction,
-                  gait_peak=gait_peak)
+                  locomotion_axis=axis, gait_peak=gait_peak)
 
 
 _REF_KIND = {"muscle": "muscle", "muscle_length": "muscle", "photoreceptor": "photoreceptor"}

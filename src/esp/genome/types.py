@@ -141,8 +141,11 @@ class Skill:
 class Genome:
     """A whole creature. `root` is the id of the root segment gene.
 
-    locomotion_direction: unit (x, y) in the root segment's frame, the way the creature
-      travels when FORWARD LOCOMOTION is active; None until measured.
+    locomotion_direction: unit (cos, sin) of the angle from the heading of root axis
+      `locomotion_axis` to the way the creature travels when FORWARD LOCOMOTION is
+      active (for axis 0, x: the unit (x, y) of travel in the root frame); None until
+      measured. locomotion_axis: 0 (root x) or 1 (root y: the axle of a creature that
+      rolls about it, whose x axis spins), the root axis that keeps its heading.
     gait_peak: the hardest the creature presses the floor (body weights, averaged over
       50 ms) with the gait a strike must stand out from (STRIKE's pandemonium rivals,
       else every skill it had before STRIKE), each held on alone; a strike must beat it
@@ -159,6 +162,7 @@ class Genome:
     skills: tuple[Skill, ...] = ()
     pandemonium: tuple[tuple[str, ...], ...] = ()
     locomotion_direction: tuple[float, float] | None = None
+    locomotion_axis: int = 0
     gait_peak: float | None = None
 
     def segment(self, segment_id: int) -> Segment:

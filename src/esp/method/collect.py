@@ -92,6 +92,34 @@ def collect(folder: Path, out: Path, seed: int = 1) -> dict:
     return report
 
 
+def rescore(folder: Path) -> dict:
+    """Score and assess the creatures of a folder `collect` wrote again, with today's
+    tasks (after a task's definition changed): each stage champion's encapsulated
+    fitness and own assessment, and the final creature's; the training figures stay as
+    the run recorded them. Rewrites assess.json and README.md; returns the report."""
+    from esp.genome.codec import load_genome
+    from esp.method.control import evaluate_driven
+    from esp.tasks.evaluate import EvalRequest
+
+    path = folder / "assess.json"
+    try:
+        report = json.loads(path.read_text())
+        stages = report["stages"]
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise InputError(str(path), "stages", f"not a collected run's report: {err}") from err
+    known = {s["skill"]: (s["task"], dict(s["params"])) for s in stages}
+    for s in stages:
+        genome = load_genome(folder / s["file"])
+        request = EvalRequest(task=s["task"], params=dict(s["params"]))
+        s["fitness"] = evaluate_driven(genome, request, {s["skill"]: 1.0}).fitness
+        s["assessment"] = assess(genome, {s["skill"]: known[s["skill"]]},
+                                 seed=report["seed"])["skills"][0]
+    report["final"] = assess(load_genome(folder / "final.json"), known, seed=report["seed"])
+    path.write_text(json.dumps(report, indent=1, allow_nan=False))
+    (folder / "README.md").write_text(readme(report))
+    return report
+
+
 def readme(report: dict) -> str:
     seconds = sum(a["seconds"] for s in report["stages"] for a in s["attempts"])
     lines = [f"# {report['plan']['syllabus']} run {report['run']}", "",

@@ -6,11 +6,16 @@ rollout (`--drive SKILL=VALUE`): the paper's user-controlled demonstrations, the
 of an encapsulated champion, and the locomotion direction all come from such rollouts.
 
 Locomotion direction: the creature runs FORWARD LOCOMOTION with its sigma held at 1 on
-flat ground; the horizontal centre-of-mass displacement over the measured period, as an
-angle from the root segment's own x axis projected onto the floor at measurement start,
-is stored as (cos, sin) in `genome.locomotion_direction` (for a creature standing
-upright: the unit (x, y) of travel in the root frame). `locomotion_heading` turns it back
-into a world heading at any frame, which is what the light tasks steer by.
+flat ground (`measure_locomotion_direction`, `locomotion_frame`). Its reference axis is
+the root's x axis, or its y axis when x does not stay horizontal and y does (a creature
+that rolls about its y axis, as seed 3's does: its x axis turns over and over); the
+locomotion direction is the angle from that axis's heading to the way the centre of mass
+travels, averaged over the measured period one second at a time (weighted by the
+distance covered), stored as (cos, sin) in `genome.locomotion_direction` with the axis
+in `genome.locomotion_axis`. Averaging over the whole walk, not taking the pose when
+measurement starts, matters: seed 2's root swung 97 degrees in its gait's first second
+and then wobbled 30 degrees either way. `locomotion_heading` turns it back into a world
+heading at any frame, which is what the light tasks steer by.
 """
 
 from __future__ import annotations
@@ -23,7 +28,7 @@ import numpy as np
 from esp.genome.types import Genome
 from esp.method.encapsulate import sigma_of
 from esp.tasks.evaluate import EvalRequest, Evaluation, evaluate_genome, prepare, run_scenario
-from esp.tasks.turning import heading_angles
+from esp.tasks.turning import heading_angles, root_axis
 from esp.tasks.twins import run_twins
 
 
@@ -40,30 +45,46 @@ def evaluate_driven(genome: Genome, request: EvalRequest,
                            scenarios=scenarios, always_twins=True)
 
 
-def root_x_heading(root_quat: np.ndarray) -> np.ndarray:
-    """Unwrapped angle (rad, counter-clockwise from world +x) of the root's x axis
-    projected onto the floor, per frame."""
-    return heading_angles(root_quat, 0)
-
-
 def measure_locomotion_direction(genome: Genome, skill: str, params: Mapping | None = None,
-                                 seed: int = 0) -> tuple[float, float] | None:
-    """(cos, sin) of the travel direction relative to the root's x heading with `skill`
-    held at 1 on the forward task; None if the creature does not move or fails."""
+                                 seed: int = 0) -> tuple[tuple[float, float], int] | None:
+    """(direction, axis) of the creature's travel with `skill` held at 1 on the forward
+    task (`locomotion_frame`); None if it does not move or fails."""
     request = EvalRequest(task="forward", params=dict(params or {}), seed=seed)
     _, _, scenarios, built, brain = prepare(genome, request)
     scenario = scenarios[0]
     result = run_scenario(built, brain, scenario, drive=drive_nodes(genome, {skill: 1.0}))
     if result.failure:
         return None
-    delta = np.asarray(result.com[-1][:2]) - np.asarray(result.settled_com[:2])
-    if float(np.hypot(*delta)) < 1e-6:
+    return locomotion_frame(result.times, result.com, result.root_quat, scenario.settle)
+
+
+def locomotion_frame(times, com, root_quat, settle: float, window: float = 1.0
+                     ) -> tuple[tuple[float, float], int] | None:
+    """(direction, axis) from a rollout's frames after `settle` s: axis 1 (root y) if the
+    root x axis's horizontal part falls below half its length at some frame and y's
+    smallest stays larger, else 0 (x); direction = (cos, sin) of the distance-weighted
+    circular mean, over consecutive `window`-second spans, of the travel heading minus
+    the axis's mean heading over the span. None if the centre of mass did not move."""
+    times = np.asarray(times, np.float64)
+    start = min(int(np.searchsorted(times, settle - 1e-9)), len(times) - 1)
+    quat = np.asarray(root_quat, np.float64)[start:]
+    xy = np.asarray(com, np.float64)[start:, :2]
+    flat = [float(np.min(np.hypot(*root_axis(quat, a)[:, :2].T))) for a in (0, 1)]
+    axis = 1 if flat[0] < 0.5 and flat[1] > flat[0] else 0
+    psi = heading_angles(quat, axis)
+    t = times[start:]
+    span = max(1, int(np.searchsorted(t, t[0] + window - 1e-9)))
+    total = 0j
+    for k in range(0, max(1, len(t) - 1), span):
+        e = min(k + span, len(t) - 1)
+        dx, dy = xy[e] - xy[k]
+        if e > k and math.hypot(dx, dy) > 0.0:
+            rel = math.atan2(dy, dx) - float(np.mean(psi[k:e + 1]))
+            total += math.hypot(dx, dy) * complex(math.cos(rel), math.sin(rel))
+    if abs(total) < 1e-6:
         return None
-    start = int(np.searchsorted(np.asarray(result.times), scenario.settle - 1e-9))
-    start = min(start, len(result.times) - 1)
-    psi0 = float(root_x_heading(result.root_quat[start:start + 1])[0])
-    angle = math.atan2(float(delta[1]), float(delta[0])) - psi0
-    return (math.cos(angle), math.sin(angle))
+    angle = math.atan2(total.imag, total.real)
+    return (math.cos(angle), math.sin(angle)), axis
 
 
 GAIT_SECONDS = 10.0  # long enough for a gait's hardest step, not just its first ones
@@ -93,9 +114,10 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
     return max(peaks, default=None)
 
 
-def locomotion_heading(root_quat: np.ndarray, direction: tuple[float, float]) -> np.ndarray:
+def locomotion_heading(root_quat: np.ndarray, direction: tuple[float, float],
+                       axis: int = 0) -> np.ndarray:
     """World heading (rad) of the locomotion direction at each frame's root pose."""
-    return root_x_heading(root_quat) + math.atan2(direction[1], direction[0])
+    return heading_angles(root_quat, axis) + math.atan2(direction[1], direction[0])
 
 
 def trace_document(genome: Genome, request: EvalRequest, drive: Mapping[str, float] | None

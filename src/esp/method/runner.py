@@ -274,10 +274,10 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
         request = EvalRequest(task=settings.task, params=settings.params_at(generation),
                               seed=eval_seed(settings.seed))
         if skill.task == "forward" and enc.locomotion_direction is None:
-            direction = measure_locomotion_direction(enc, skill.name, request.params,
-                                                     request.seed)
-            if direction is not None:
-                enc = replace(enc, locomotion_direction=direction)
+            frame = measure_locomotion_direction(enc, skill.name, request.params,
+                                                 request.seed)
+            if frame is not None:
+                enc = replace(enc, locomotion_direction=frame[0], locomotion_axis=frame[1])
         after = evaluate_driven(enc, request, {skill.name: 1.0})
         kill_point("method.encapsulated")
         doc = json.loads(json.dumps(genome_to_dict(enc), sort_keys=True))

@@ -26,8 +26,9 @@ call resets its own MjData.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import mujoco
 import numpy as np
@@ -135,13 +136,31 @@ def impact_window_steps(dt: float) -> int:
 
 
 @dataclass(frozen=True, kw_only=True)
+class Facing:
+    """Lay the scene out again when measurement starts, from where the creature faces
+    then. A scene is authored for a creature at `origin` whose locomotion heading is
+    `heading` (rad); the creature's own start (landing, a gait's first strokes) may turn
+    it far from that (seed 2's walker: 97 degrees in its first second). So at the first
+    measured step every light, light path and target is turned about `origin` by (the
+    locomotion heading then - `heading`) and carried to the centre of mass then, keeping
+    each one's distance and relative angle. Locomotion heading: the heading of root axis
+    `axis` (0: x, 1: y) plus `offset` (rad)."""
+
+    axis: int
+    offset: float
+    heading: float
+    origin: tuple[float, float] = (0.0, 0.0)
+
+
+@dataclass(frozen=True, kw_only=True)
 class RolloutConfig:
     """duration: measured time in s after settling; settle: s the brain and physics run
     before measurement starts; record_every: steps between frames; drive: brain node id
     -> value held every step (e.g. a skill's sigma node); light_paths: per light, None or
     (t, position) waypoints linearly interpolated in brain time (held beyond the ends);
     impact_force: N, a measured step whose averaged creature-floor force reaches it is a
-    ground impact (`impact_step`); 0 records none."""
+    ground impact (`impact_step`); 0 records none. facing: lay the scene out again when
+    measurement starts (Facing); None keeps it where it is."""
 
     duration: float
     settle: float = 0.5
@@ -149,6 +168,7 @@ class RolloutConfig:
     drive: Mapping[int, float] = field(default_factory=dict)
     light_paths: Sequence[LightPath | None] | None = None
     impact_force: float = 0.0
+    facing: Facing | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -182,6 +202,8 @@ class RolloutResult:
     destroyed_step: int | None = None  # step a dangerous target destroyed the creature
     impact_step: int | None = None  # first measured step of a ground impact
     impact_com: np.ndarray | None = None  # [3] centre of mass at that step
+    target_positions: np.ndarray | None = None  # [T, 2] targets' (x, y) while measured
+    scene_turn: float = 0.0  # rad the scene was turned by when measurement started (Facing)
 
     @property
     def destroyed(self) -> bool:
@@ -251,17 +273,46 @@ def rollout(
     state = loop_py.LoopState(index, brain, [lt.strength for lt in lights], overrides,
                               settle_steps, config.record_every, total, config.impact_force,
                               impact_window_steps(dt))
-    paths = config.light_paths or ()
+    paths = list(config.light_paths or ())
     run = loop_py.resolve_backend(backend)
     chunk = max(1, int(round(CHUNK_SECONDS / dt))) if any(p for p in paths) else total
+    placed = config.facing is None
+    turn = 0.0
     n = 0
     while n < total and state.fail_code == 0 and state.destroyed_step < 0:
+        if not placed and n >= settle_steps:
+            paths, turn = _face(config.facing, index, m, d, paths)
+            placed = True
         for path, mocap in zip(paths, index.light_mocap, strict=False):
             if path:
                 d.mocap_pos[mocap] = light_position(path, n * dt)
-        k = min(chunk, total - n)
+        k = min(chunk, (total if placed else settle_steps) - n)
         n += run(state, m, d, n, k)
-    return _result(state, n, dt)
+    return replace(_result(state, n, dt), scene_turn=turn, target_positions=np.array(
+        [d.mocap_pos[t][:2] for t in index.target_mocap], np.float64).reshape(-1, 2))
+
+
+def _face(facing: Facing, index: ModelIndex, m, d, paths) -> tuple[list, float]:
+    """Turn and carry every light, light path and target (Facing); returns the new
+    paths and the turn (rad)."""
+    mujoco.mj_kinematics(m, d)
+    mujoco.mj_comPos(m, d)
+    root = int(index.segment_bodies[0])
+    axis = d.xmat[root].reshape(3, 3)[:, facing.axis]
+    turn = math.atan2(axis[1], axis[0]) + facing.offset - facing.heading
+    c, s = math.cos(turn), math.sin(turn)
+    cx, cy = (float(v) for v in d.subtree_com[root][:2])
+    ox, oy = facing.origin
+
+    def place(p):
+        x, y = float(p[0]) - ox, float(p[1]) - oy
+        return (cx + c * x - s * y, cy + s * x + c * y, float(p[2]))
+
+    for mocap in (*index.light_mocap, *index.target_mocap):
+        if mocap >= 0:  # a target's own lights ride on the target
+            d.mocap_pos[mocap] = place(d.mocap_pos[mocap])
+    paths = [tuple((t, place(q)) for t, q in p) if p else p for p in paths]
+    return paths, turn
 
 
 def _result(state: loop_py.LoopState, steps: int, dt: float) -> RolloutResult:

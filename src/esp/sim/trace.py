@@ -85,6 +85,16 @@ def _winner_names(result: RolloutResult, genome: Genome | None) -> list[list]:
     return out
 
 
+def _placed_targets(static: dict, result: RolloutResult) -> dict:
+    """Targets where they stood while measured (a scene laid out again when measurement
+    started, esp.sim.rollout.Facing, moved them from the scene's place)."""
+    placed = result.target_positions
+    for entry in static.get("targets", ()):
+        if placed is not None and entry["index"] < len(placed):
+            entry["position"] = _r(placed[entry["index"]])
+    return static
+
+
 def trace_to_dict(result: RolloutResult, built, genome: Genome | None = None,
                   meta: dict | None = None) -> dict:
     """The trace document of one rollout (JSON-ready: plain lists, numbers, strings)."""
@@ -112,7 +122,7 @@ def trace_to_dict(result: RolloutResult, built, genome: Genome | None = None,
         "schema": SCHEMA,
         "meta": dict(meta or {}),
         "timestep": result.timestep,
-        "static": _static(built, genome),
+        "static": _placed_targets(_static(built, genome), result),
         "frames": frames,
         "summary": {
             "steps": result.steps, "failure": result.failure,

@@ -104,6 +104,7 @@ def run_scenario(built, brain, scenario, *, record_every: int = 10, drive=None,
         drive=dict(drive or {}),
         light_paths=scenario.light_paths or None,
         impact_force=scenario.impact_ratio * weight,
+        facing=scenario.facing,
     )
     return rollout(built, brain, scenario.scene, config, backend=backend)
 

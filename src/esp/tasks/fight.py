@@ -43,7 +43,14 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from esp.sim.world import DISC_RADIUS, Scene, Target
-from esp.tasks.light import face_locomotion, heading_errors, measured, polar, wrong_turn
+from esp.tasks.light import (
+    face_locomotion,
+    heading_errors,
+    measured,
+    polar,
+    target_xy,
+    wrong_turn,
+)
 from esp.tasks.registry import Scenario, Task, register_task
 from esp.tasks.strike import body_weight
 
@@ -101,8 +108,8 @@ def dark_scenario(params, name: str = "no light") -> Scenario:
                     impact_ratio=params.impact_ratio, info={"dark": 1.0})
 
 
-def edge_distance(xy, scenario: Scenario) -> float:
-    centre = np.asarray(scenario.scene.targets[0].position, np.float64)
+def edge_distance(xy, scenario: Scenario, result) -> float:
+    centre = target_xy(result, scenario)
     return max(0.0, float(np.hypot(*(np.asarray(xy[:2]) - centre))) - DISC_RADIUS)
 
 
@@ -121,12 +128,13 @@ def attack_score(params, scenario, result, built, twins) -> tuple[float, dict]:
     if scenario.info.get("dark"):
         hit = result.impact_step is not None and not passive
         return (-params.dark_penalty if hit else 0.0), {"impact": hit, "dark": True}
-    d0 = edge_distance(result.settled_com, scenario)
-    d_hit = None if result.impact_step is None else edge_distance(result.impact_com, scenario)
+    d0 = edge_distance(result.settled_com, scenario, result)
+    d_hit = (None if result.impact_step is None
+             else edge_distance(result.impact_com, scenario, result))
     fitness = 0.0 if passive else attack_fitness(d_hit, d0)
     if d_hit is None and params.approach_credit > 0 and not passive:
         start = measured(result, scenario.settle)
-        closest = min(edge_distance(c, scenario) for c in np.asarray(result.com)[start:])
+        closest = min(edge_distance(c, scenario, result) for c in np.asarray(result.com)[start:])
         fitness = params.approach_credit * attack_fitness(closest, d0)
     return fitness, {"impact": d_hit is not None, "passive_impact": passive,
                      "impact_level_body_weights": scenario.impact_ratio,
@@ -154,7 +162,7 @@ def _gain(result, scenario, early: float) -> tuple[float, float, float, float]:
     """(mean gain, approach in the first `early` s, final gain, d0), m."""
     start = measured(result, scenario.settle)
     com = np.asarray(result.com)[start:, :2]
-    d = np.array([edge_distance(c, scenario) for c in com])
+    d = np.array([edge_distance(c, scenario, result) for c in com])
     times = np.asarray(result.times)[start:]
     window = times <= times[0] + early
     return (float(np.mean(d - d[0])), float(max(0.0, np.max(d[0] - d[window]))),

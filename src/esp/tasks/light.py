@@ -1,12 +1,15 @@
 """TURN TO LIGHT, MOVE TO LIGHT and TURN FROM LIGHT (paper sections 4.4, 4.5 and 4.8).
 
-Geometry shared by every light task. The creature's locomotion direction is
-`genome.locomotion_direction` (unit (x, y) in the root frame, measured after FORWARD
-LOCOMOTION; the root's +x when unknown); its world heading at a frame is the root x
-axis's heading plus that angle (esp.method.control.locomotion_heading). `adapt` turns
-every scenario's scene about the start point so a light placed at relative angle `a`
-(degrees, counter-clockwise) lies at `a` from the creature's locomotion direction in
-its built pose. The bearing of the light is taken from the centre of mass each frame;
+Geometry shared by every light task. The creature's locomotion heading at a frame is
+the heading of its reference root axis (`genome.locomotion_axis`: x, or y for a creature
+that rolls about it) plus the angle of `genome.locomotion_direction` (both measured
+after FORWARD LOCOMOTION; the root's +x when unknown; esp.method.control). `adapt` lays
+every scenario out so a light placed at relative angle `a` (degrees, counter-clockwise)
+and distance `d` lies at `a` from the creature's locomotion heading and `d` from its
+centre of mass when measurement starts (esp.sim.rollout.Facing: a gait's first strokes
+may turn a creature far from its built pose, seed 2's by 97 degrees); until then it
+stands where the built pose would put it. The bearing of the light is taken from the
+centre of mass each frame;
 the heading error e(t) is the wrapped angle from the locomotion heading to the wanted
 direction (towards the light, or straight away from it), e0 = e(first measured frame).
 
@@ -43,6 +46,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from esp.sim.rollout import Facing
 from esp.sim.world import Light, Scene
 from esp.tasks.registry import Scenario, Task, register_task
 from esp.tasks.turning import heading_angles
@@ -63,10 +67,15 @@ def locomotion_angle(genome) -> float:
     return 0.0 if d is None else math.atan2(float(d[1]), float(d[0]))
 
 
-def start_heading(plan) -> float:
-    """World heading (rad) of the root x axis in the expressed (built) pose."""
+def locomotion_axis(genome) -> int:
+    """The root axis (0: x, 1: y) the locomotion direction is measured from."""
+    return int(getattr(genome, "locomotion_axis", 0) or 0)
+
+
+def start_heading(plan, axis: int = 0) -> float:
+    """World heading (rad) of root axis `axis` in the expressed (built) pose."""
     rot = np.asarray(plan.segments[0].rotation_matrix)
-    return math.atan2(float(rot[1, 0]), float(rot[0, 0]))
+    return math.atan2(float(rot[1, axis]), float(rot[0, axis]))
 
 
 def _turn(p, angle: float, about=(0.0, 0.0)):
@@ -85,17 +94,19 @@ def turn_scene(scene: Scene, angle: float) -> Scene:
 
 
 def face_locomotion(scenarios: Sequence[Scenario], genome, plan) -> list[Scenario]:
-    """Scenarios turned so relative angles count from the locomotion direction; each
-    scenario's info gains `locomotion` (rad, from the root x axis)."""
-    loc = locomotion_angle(genome)
-    angle = start_heading(plan) + loc
+    """Scenarios laid out so relative angles count from the locomotion heading when
+    measurement starts (module docstring); each scenario's info gains `locomotion`
+    (rad, from the reference axis) and `locomotion_axis`."""
+    loc, axis = locomotion_angle(genome), locomotion_axis(genome)
+    angle = start_heading(plan, axis) + loc
+    facing = Facing(axis=axis, offset=loc, heading=angle)
     out = []
     for sc in scenarios:
         paths = tuple(None if p is None else tuple((t, _turn(q, angle)) for t, q in p)
                       for p in sc.light_paths)
-        out.append(dataclasses.replace(sc, scene=turn_scene(sc.scene, angle),
-                                       light_paths=paths,
-                                       info={**sc.info, "locomotion": loc}))
+        out.append(dataclasses.replace(
+            sc, scene=turn_scene(sc.scene, angle), light_paths=paths, facing=facing,
+            info={**sc.info, "locomotion": loc, "locomotion_axis": float(axis)}))
     return out
 
 
@@ -115,10 +126,22 @@ def wrap(a):
     return (np.asarray(a) + math.pi) % (2 * math.pi) - math.pi
 
 
+def _axis(scenario: Scenario) -> int:
+    return int(scenario.info.get("locomotion_axis", 0))
+
+
+def target_xy(result, scenario: Scenario) -> np.ndarray:
+    """(x, y) of the first target while measured: where the rollout put it (Facing)."""
+    placed = getattr(result, "target_positions", None)
+    if placed is not None and len(placed):
+        return np.asarray(placed[0], np.float64)
+    return np.asarray(scenario.scene.targets[0].position, np.float64)
+
+
 def source_xy(result, scenario: Scenario, start: int) -> np.ndarray:
     """[F', 2] the light's (or target's) position per measured frame."""
     if scenario.scene.targets:
-        pos = np.asarray(scenario.scene.targets[0].position, np.float64)
+        pos = target_xy(result, scenario)
         return np.repeat(pos[None, :], len(result.times) - start, axis=0)
     return np.asarray(result.light_positions)[start:, 0, :2]
 
@@ -127,7 +150,7 @@ def heading_errors(result, scenario: Scenario, away: bool = False) -> np.ndarray
     """e(t) per measured frame: wrapped angle from the locomotion heading to the light
     (or, `away`, to the direction straight away from it)."""
     start = measured(result, scenario.settle)
-    heading = heading_angles(np.asarray(result.root_quat)[start:], 0)
+    heading = heading_angles(np.asarray(result.root_quat)[start:], _axis(scenario))
     heading = heading + scenario.info.get("locomotion", 0.0)
     rel = source_xy(result, scenario, start) - np.asarray(result.com)[start:, :2]
     bearing = np.arctan2(rel[:, 1], rel[:, 0]) + (math.pi if away else 0.0)
@@ -148,7 +171,7 @@ def wrong_turn(result, scenario: Scenario, errors: np.ndarray, early: float) -> 
         return 0.0  # straight behind (or ahead, turning away): either way is right
     start = measured(result, scenario.settle)
     times = np.asarray(result.times)[start:]
-    psi = heading_angles(np.asarray(result.root_quat)[start:], 0)
+    psi = heading_angles(np.asarray(result.root_quat)[start:], _axis(scenario))
     need = math.copysign(1.0, float(errors[0]))
     window = times <= times[0] + early
     return float(max(0.0, np.max(-need * (psi[window] - psi[0]))))

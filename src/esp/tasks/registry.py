@@ -17,6 +17,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from esp.errors import InputError
+from esp.sim.rollout import Facing
 from esp.sim.world import Scene
 
 
@@ -29,6 +30,8 @@ class Scenario:
     light_paths: per light, (time s, position) waypoints, linearly interpolated.
     impact_ratio: a measured step whose creature-floor force reaches this many body
       weights is a ground impact (RolloutResult.impact_step); 0 detects none.
+    facing: lay the scene out again from the creature's locomotion heading when
+      measurement starts (esp.sim.rollout.Facing; the light tasks set it).
     """
 
     name: str
@@ -38,6 +41,7 @@ class Scenario:
     light_paths: tuple[tuple[tuple[float, tuple[float, float, float]], ...], ...] = ()
     info: Mapping[str, float] = field(default_factory=dict)
     impact_ratio: float = 0.0
+    facing: Facing | None = None
 
 
 def training_frictions(spread: float) -> tuple[float, ...]:

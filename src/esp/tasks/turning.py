@@ -49,7 +49,7 @@ class TurnParams:
     friction_spread: float = 0.0
 
 
-def _rotate(quat: np.ndarray, axis: int) -> np.ndarray:
+def root_axis(quat: np.ndarray, axis: int) -> np.ndarray:
     """Column `axis` of each rotation matrix of unit quaternions [F, 4] (w, x, y, z)."""
     w, x, y, z = (quat[:, k] for k in range(4))
     if axis == 0:
@@ -60,13 +60,13 @@ def _rotate(quat: np.ndarray, axis: int) -> np.ndarray:
 def reference_axis(quat0: np.ndarray) -> int:
     """0 or 1: the root axis (x or y) more nearly horizontal in the pose `quat0` [4]."""
     q = np.asarray(quat0, np.float64)[None, :]
-    return 0 if abs(_rotate(q, 0)[0, 2]) <= abs(_rotate(q, 1)[0, 2]) else 1
+    return 0 if abs(root_axis(q, 0)[0, 2]) <= abs(root_axis(q, 1)[0, 2]) else 1
 
 
 def heading_angles(root_quat: np.ndarray, axis: int) -> np.ndarray:
     """Unwrapped heading (rad, counter-clockwise from world +x) of root axis `axis` for
     each frame's root quaternion [F, 4]."""
-    v = _rotate(np.asarray(root_quat, np.float64), axis)
+    v = root_axis(np.asarray(root_quat, np.float64), axis)
     return np.unwrap(np.arctan2(v[:, 1], v[:, 0]))
 
 
