@@ -231,6 +231,11 @@ def test_a_stage_that_uses_two_mirror_skills_gets_mirrored_eyes_one_per_skill():
         assert sorted(map(tuple, readers)) == sorted([(sigma["A"],), (sigma["B"],)])
         first_to_a += readers[0] == {sigma["A"]}
     assert 0 < first_to_a < 20  # which eye drives which skill is evolution's choice
+    # A roller (locomotion_axis 1, root y its axle): mirror images across the axle.
+    roller = dataclasses.replace(g, locomotion_axis=1)
+    d1, d2 = (np.asarray(r.direction) for r in mutate(roller, rng, rates, perms)
+              .photoreceptors[len(g.photoreceptors):])
+    assert d1 * np.array([1.0, -1.0, 1.0]) == pytest.approx(d2)
     # Two used skills that are not mirror images (ATTACK uses MOVE TO LIGHT and STRIKE):
     # one eye at a time, as before.
     single = mutate(g, rng, rates, dataclasses.replace(perms, mirrored=None))

@@ -366,6 +366,8 @@ def _add_eye_pair(g: Genome, rng, sigmas: tuple[int, int], limits) -> Genome:
                           math.cos(elevation) * math.sin(azimuth), math.sin(elevation)])
     lx, ly = g.locomotion_direction or (1.0, 0.0)
     across = np.array([-ly, lx, 0.0]) / max(float(np.hypot(lx, ly)), 1e-9)
+    if g.locomotion_axis == 1:  # a roller: mirror about the plane across its axle
+        across = np.array([0.0, 1.0, 0.0])
     mirrored = direction - 2.0 * float(direction @ across) * across
     first = Photoreceptor(id=g.next_id(), segment=g.root,
                           direction=tuple(float(x) for x in direction))
