@@ -34,7 +34,8 @@ def _effectors(genome, built) -> list[int]:
 
 def slack_twin(genome, request, scenario, built, brain, run):
     key = (request.task, tuple(sorted(request.params.items())), request.seed,
-           request.max_segments, scenario.name, genome.root, genome.segments, genome.joints)
+           request.max_segments, scenario.name, scenario.scene, scenario.light_paths,
+           scenario.facing, genome.root, genome.segments, genome.joints)
     if key in _SLACK_CACHE:
         _SLACK_CACHE.move_to_end(key)
         return _SLACK_CACHE[key]
