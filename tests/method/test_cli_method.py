@@ -144,6 +144,14 @@ uses = ["LEFT TURN", "RIGHT TURN"]
     known = json.loads((finished / "final.json").read_text())["skills"]
     final = json.loads((out / "final.json").read_text())["skills"]
     assert final[:3] == known and final[3]["name"] == "TURN TO LIGHT"
+    # Collected, the three skills it came with have the start creature as champion.
+    zoo = tmp_path / "zoo"
+    assert main(["collect", str(out), "--out", str(zoo)]) == 0
+    stages = json.loads((zoo / "assess.json").read_text())["stages"]
+    assert [s["chosen"] for s in stages] == ["start creature"] * 3 + ["TURN TO LIGHT"]
+    assert [len(s["attempts"]) for s in stages] == [0, 0, 0, 1]
+    assert "| 1 (start) | - |" in (zoo / "README.md").read_text().replace(
+        "| 0 (start) | - |", "| 1 (start) | - |")
 
 
 @pytest.mark.parametrize("second, third, says", [
@@ -179,6 +187,10 @@ def test_collect_writes_each_stage_champion_the_final_creature_and_their_assessm
         assert s["assessment"]["results"] == final[s["skill"]]["results"]
     assert "| 2 [02-left-turn.json](02-left-turn.json) | LEFT TURN |" in (
         out / "README.md").read_text()
+    # Scored again with the same code: the same figures.
+    assert main(["collect", str(out), "--rescore"]) == 0
+    again = json.loads((out / "assess.json").read_text())
+    assert again["stages"] == report["stages"] and again["final"] == report["final"]
 
 
 def test_collect_refuses_a_run_that_has_not_finished(tmp_path, capsys):

@@ -7,10 +7,11 @@
     DIR/assess.json     the assessment of each champion's own skill and of the final
                         creature's every skill
     DIR/README.md       the run, its wall time, a per-stage table and the assessment
-Small files only: no database, no traces. A champion's own skill and the same skill in
-the final creature behave identically (later skills are silent with their sigma nodes
-at 0), so the per-stage rows and the final table agree; both are written so each file
-carries its own figures.
+A skill the run's start creature already had (`esp evolve --start`) has no attempts; its
+champion is the start creature. Small files only: no database, no traces. A champion's
+own skill and the same skill in the final creature behave identically (later skills
+are silent with their sigma nodes at 0), so the per-stage rows and the final table
+agree; both are written so each file carries its own figures.
 """
 
 from __future__ import annotations
@@ -21,7 +22,14 @@ from pathlib import Path
 from esp.errors import InputError, RunError
 from esp.genome.codec import genome_from_dict, save_genome
 from esp.method.assess import assess, table
-from esp.method.runner import KIND, plan_from_dict, slug, stage_name, stage_settings
+from esp.method.runner import (
+    KIND,
+    known_skills,
+    plan_from_dict,
+    slug,
+    stage_name,
+    stage_settings,
+)
 from esp.store.db import RunStore
 
 
@@ -29,8 +37,12 @@ def stage_records(store: RunStore, plan) -> list[dict]:
     """Per skill: the attempts run, the generations of each, the training best, the
     encapsulated champion (genome and fitness with its sigma at 1)."""
     rows = {s["name"]: s["id"] for s in store.stages()}
+    given = known_skills(plan)
     out = []
     for i, skill in enumerate(plan.syllabus.skills):
+        if skill.name in given:
+            out.append(_given(plan, i))
+            continue
         attempts = []
         for a in range(1, skill.attempts + 1):
             sid = rows.get(stage_name(skill.name, a))
@@ -39,18 +51,38 @@ def stage_records(store: RunStore, plan) -> list[dict]:
             gens = store.generations(sid)
             attempts.append({"stage": stage_name(skill.name, a), "generations": len(gens),
                              "best": max((g.best for g in gens), default=0.0),
-                             "seconds": sum(g.wall_time for g in gens), "id": sid})
+                             "seconds": sum(g.wall_time for g in gens), "id": sid,
+                             "attempt": a})
         chosen = next((a for a in attempts if store.champion(a["id"], "encapsulated")),
                       None)
         if chosen is None:
             raise RunError(f"{store.folder}: stage {skill.name!r} has no encapsulated "
                            "champion yet (esp resume the run first)")
-        _, row = store.champion(chosen["id"], "encapsulated")
-        out.append({"skill": skill.name, "task": skill.task, "params": dict(skill.params),
+        generation, row = store.champion(chosen["id"], "encapsulated")
+        # the parameters its encapsulated fitness was measured with (overrides, shaping)
+        params = stage_settings(plan, i, chosen["attempt"]).params_at(generation)
+        out.append({"skill": skill.name, "task": skill.task, "params": params,
                     "target": stage_settings(plan, i, 1).target_fitness,
                     "attempts": attempts,
                     "chosen": chosen["stage"], "fitness": row.fitness, "genome": row.genome})
     return out
+
+
+def _given(plan, i: int) -> dict:
+    """The record of a skill the run's start creature already had: no attempts here, the
+    start creature as its champion (it knows every given skill)."""
+    from esp.method.control import evaluate_driven
+    from esp.tasks.evaluate import EvalRequest
+
+    skill = plan.syllabus.skills[i]
+    settings = stage_settings(plan, i, 1)
+    params = settings.params_at(settings.generations)
+    genome = genome_from_dict(dict(plan.start), "the start creature")
+    fitness = evaluate_driven(genome, EvalRequest(task=skill.task, params=params),
+                              {skill.name: 1.0}).fitness
+    return {"skill": skill.name, "task": skill.task, "params": params,
+            "target": stage_settings(plan, i, 1).target_fitness, "attempts": [],
+            "chosen": "start creature", "fitness": fitness, "genome": dict(plan.start)}
 
 
 def finished_plan(folder: Path):
@@ -72,7 +104,7 @@ def collect(folder: Path, out: Path, seed: int = 1) -> dict:
     plan = finished_plan(folder)
     with RunStore.open(folder, write=False) as store:
         records = stage_records(store, plan)
-    known = {k.name: (k.task, dict(k.params)) for k in plan.syllabus.skills}
+    known = {r["skill"]: (r["task"], r["params"]) for r in records}
     out.mkdir(parents=True, exist_ok=True)
     stages = []
     for n, rec in enumerate(records, 1):
@@ -130,11 +162,11 @@ def readme(report: dict) -> str:
              "target | held-out success | mean score |", "|---|---|---|---|---|---|---|---|"]
     for n, s in enumerate(report["stages"], 1):
         a = s["assessment"]
-        runs = " + ".join(str(x["generations"]) for x in s["attempts"])
-        best = max(x["best"] for x in s["attempts"])
+        runs = " + ".join(str(x["generations"]) for x in s["attempts"]) or "start"
+        best = max((f"{x['best']:.3f}" for x in s["attempts"]), default="-")
         target = "-" if s["target"] is None else f"{s['target']:g}"
         lines.append(f"| {n} [{s['file']}]({s['file']}) | {s['skill']} | "
-                     f"{len(s['attempts'])} ({runs}) | {best:.3f} | {s['fitness']:.3f} | "
+                     f"{len(s['attempts'])} ({runs}) | {best} | {s['fitness']:.3f} | "
                      f"{target} | {a['successes']}/{a['trials']} | {a['mean_score']:.3f} |")
     lines += ["", "Held-out assessment of the final creature (`esp assess`):", "", "```",
               table(report["final"]), "```", ""]
