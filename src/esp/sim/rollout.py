@@ -20,7 +20,8 @@ MuJoCo's auto-reset is disabled so a diverging creature is never silently restar
 
 Two backends run this same loop: "native" (esp/sim/native/loop.c, the fast path) and
 "python" (the reference); they are bit-identical. Light paths are applied between chunks
-of about 0.1 s, identically for both. Several scenarios may reuse one built model: every
+of about 0.1 s, and a `Facing` layout at the chunk boundary where measurement starts,
+identically for both. Several scenarios may reuse one built model: every
 call resets its own MjData.
 """
 
