@@ -14,8 +14,8 @@ travels, averaged over the measured period one second at a time (weighted by the
 distance covered), stored as (cos, sin) in `genome.locomotion_direction` with the axis
 in `genome.locomotion_axis`. Averaging over the whole walk, not taking the pose when
 measurement starts, matters: seed 2's root swung 97 degrees in its gait's first second
-and then wobbled 30 degrees either way. `locomotion_heading` turns it back into a world
-heading at any frame, which is what the light tasks steer by.
+and then wobbled 30 degrees either way. The light tasks steer by the world heading it
+gives at any frame (esp.tasks.light.heading_errors).
 """
 
 from __future__ import annotations
@@ -112,12 +112,6 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
                 return None
             peaks.append(float(result.max_floor_force) / body_weight(built))
     return max(peaks, default=None)
-
-
-def locomotion_heading(root_quat: np.ndarray, direction: tuple[float, float],
-                       axis: int = 0) -> np.ndarray:
-    """World heading (rad) of the locomotion direction at each frame's root pose."""
-    return heading_angles(root_quat, axis) + math.atan2(direction[1], direction[0])
 
 
 def trace_document(genome: Genome, request: EvalRequest, drive: Mapping[str, float] | None
