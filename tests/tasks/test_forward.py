@@ -127,3 +127,17 @@ def test_a_friction_spread_trains_on_three_floors_and_scores_their_mean():
     assert rows[0]["score"] == one.fitness > 0
     assert rows[2]["score"] != rows[0]["score"]
     assert three.fitness == pytest.approx(sum(r["score"] for r in rows) / 3)
+
+
+def test_five_floors_add_two_between_and_a_bad_count_names_the_field():
+    from esp.errors import InputError
+    from esp.tasks.registry import flat_ground, get_task, training_frictions
+
+    assert training_frictions(0.4, 5) == (1.0, 0.714, 0.845, 1.183, 1.4)
+    params = get_task("right_turn").parse_params({"friction_spread": 0.4, "floors": 5})
+    assert [s.scene.floor_friction for s in flat_ground(params)] == [1.0, 0.714, 0.845,
+                                                                      1.183, 1.4]
+    for bad in (4, 1, 2.5):
+        with pytest.raises(InputError, match="floors"):
+            get_task("forward").parse_params({"friction_spread": 0.4, "floors": bad},
+                                             "syllabus.toml")

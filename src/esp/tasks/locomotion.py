@@ -41,13 +41,15 @@ class ForwardParams:
     """duration: measured seconds. settle: seconds before measurement starts.
     step: speed discretisation (the paper's sigma), m/s. max_speed: s_max, m/s.
     friction_spread: s > 0 also trains on floors of friction 1 / (1 + s) and 1 + s
-    (esp.tasks.registry.training_frictions); fitness is the mean over the floors."""
+    (esp.tasks.registry.training_frictions); fitness is the mean over the floors.
+    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio."""
 
     duration: float = 10.0
     settle: float = 1.0
     step: float = 0.01
     max_speed: float = 1.5
     friction_spread: float = 0.0
+    floors: int = 3
 
 
 def forward_fitness(speed: float, efficiency: float, step: float, max_speed: float) -> float:

@@ -44,24 +44,34 @@ class Scenario:
     facing: Facing | None = None
 
 
-def training_frictions(spread: float) -> tuple[float, ...]:
+def training_frictions(spread: float, floors: int = 3) -> tuple[float, ...]:
     """Floor friction coefficients a body skill trains on: 1, and with a spread s > 0
-    also 1 / (1 + s) and 1 + s (a slipperier and a grippier floor, symmetric in ratio)."""
+    also `floors` - 1 more, spaced evenly in ratio from 1 / (1 + s) to 1 + s (3 floors:
+    1 / (1 + s) and 1 + s, a slipperier and a grippier one). A floor count of 5 adds
+    (1 + s)^(+-1/2): a skill whose way of turning flips from one floor to the next (seed
+    3's RIGHT TURN turned the other way on held-out floors 0.6 and 1.25) has more
+    chances to show it in training."""
     if spread <= 0:
         return (1.0,)
-    return (1.0, round(1.0 / (1.0 + spread), 3), round(1.0 + spread, 3))
+    if floors < 3 or floors % 2 == 0:
+        raise ValueError(f"floors must be an odd number of at least 3, not {floors}")
+    half = floors // 2
+    ratios = [(1.0 + spread) ** (k / half) for k in range(-half, half + 1) if k != 0]
+    return (1.0, *(round(r, 3) for r in ratios))
 
 
 def flat_ground(params) -> list[Scenario]:
     """The scenarios of a task on empty flat ground: `params.duration` measured seconds
-    after `params.settle`, on each floor of `training_frictions(params.friction_spread)`
+    after `params.settle`, on each floor of training_frictions(params.friction_spread,
+    params.floors)
     (one floor, friction 1, for a task without that parameter). A gait tuned to a single
     floor is a brittle skill: held-out tests use other floors (esp.method.assess)."""
     spread = float(getattr(params, "friction_spread", 0.0))
+    floors = int(getattr(params, "floors", 3))
     return [Scenario(name="flat" if friction == 1.0 else f"floor friction {friction:g}",
                      scene=Scene(floor_friction=friction), duration=params.duration,
                      settle=params.settle)
-            for friction in training_frictions(spread)]
+            for friction in training_frictions(spread, floors)]
 
 
 class Task(ABC):
@@ -91,6 +101,10 @@ class Task(ABC):
         for name in known:
             if getattr(params, name) < 0:
                 raise InputError(source, name, "must not be negative")
+        floors = getattr(params, "floors", 3)
+        if floors != int(floors) or floors < 3 or int(floors) % 2 == 0:
+            raise InputError(source, "floors", f"must be an odd whole number of at least 3, "
+                             f"got {floors!r}")
         return params
 
     @abstractmethod

@@ -45,13 +45,15 @@ class StrikeParams:
     full_strike: peak floor force, in body weights beyond the passive peak, that earns
     full marks; blows: the equal parts of the measured period that each need a blow.
     friction_spread: s > 0 also trains on floors of friction 1 / (1 + s) and 1 + s
-    (esp.tasks.registry.training_frictions); fitness is the mean over the floors."""
+    (esp.tasks.registry.training_frictions); fitness is the mean over the floors.
+    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio."""
 
     duration: float = 3.0
     settle: float = 0.5
     full_strike: float = 2.0
     blows: int = 3
     friction_spread: float = 0.0
+    floors: int = 3
 
 
 def body_weight(built) -> float:

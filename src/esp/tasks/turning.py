@@ -40,13 +40,15 @@ class TurnParams:
     max_rate: rotation rate in rad/s that earns full marks (0.5 rad/s: a turn in 12.6 s).
     drift_tolerance: centre-of-mass travel, in body lengths, that halves the score.
     friction_spread: s > 0 also trains on floors of friction 1 / (1 + s) and 1 + s
-    (esp.tasks.registry.training_frictions); fitness is the mean over the floors."""
+    (esp.tasks.registry.training_frictions); fitness is the mean over the floors.
+    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio."""
 
     duration: float = 10.0
     settle: float = 1.0
     max_rate: float = 0.5
     drift_tolerance: float = 0.5
     friction_spread: float = 0.0
+    floors: int = 3
 
 
 def root_axis(quat: np.ndarray, axis: int) -> np.ndarray:
