@@ -201,6 +201,27 @@ def test_move_to_light_pays_half_for_the_approach_made_by_reach_by():
     assert 0.0 < ahead_early["score"] < ahead["score"]
 
 
+def test_max_press_scales_a_heavy_footed_approach_by_its_hardest_step():
+    # zoo/turns walking on towards a light 4 m ahead: its steps press more than 1.2 body
+    # weights, so max_press 1.2 scales each score by 1.2 / peak; a cap above the peak
+    # changes nothing.
+    walker = load_genome(Path(__file__).parents[2] / "zoo" / "turns.json")
+
+    def run(max_press):
+        return evaluate_driven(walker, EvalRequest(task="move_to_light", params={
+            "duration": 4.0, "moving": 0.0, "distance": 4.0, "max_press": max_press}),
+            {"FORWARD LOCOMOTION": 1.0}).details["scenarios"]
+
+    plain, soft = run(0.0), run(1.2)
+    loose = run(max(s["peak_body_weights"] for s in plain) + 0.1)
+    assert plain[0]["score"] > 0 and plain[0]["peak_body_weights"] > 1.2
+    for p, s, lo in zip(plain, soft, loose, strict=True):
+        assert s["peak_body_weights"] == p["peak_body_weights"]
+        scale = min(1.0, 1.2 / p["peak_body_weights"])
+        assert s["score"] == pytest.approx(p["score"] * scale)
+        assert lo["score"] == p["score"]
+
+
 def test_a_single_blow_is_no_strike_the_weakest_part_counts():
     from types import SimpleNamespace
 

@@ -117,10 +117,12 @@ def test_dragging_the_light_turns_the_creature_towards_it(page, artifacts):
     # Drag the light from where it stands to the creature's left (+90 degrees).
     a = page.evaluate(f"window.espViewer.liveWorld.project({light[0]}, {light[1]}, 0)")
     target = (com[0] - 0.3 * math.sin(start_yaw) * 5, com[1] + 0.3 * math.cos(start_yaw) * 5)
-    b = page.evaluate(f"window.espViewer.liveWorld.project({target[0]}, {target[1]}, 0)")
     page.mouse.move(a["x"], a["y"])
     page.mouse.down()
     for k in range(1, 11):
+        # Projected again at every step: the live camera may move while the mouse does
+        # (on a loaded machine more frames pass during the drag).
+        b = page.evaluate(f"window.espViewer.liveWorld.project({target[0]}, {target[1]}, 0)")
         page.mouse.move(a["x"] + (b["x"] - a["x"]) * k / 10, a["y"] + (b["y"] - a["y"]) * k / 10)
     page.mouse.up()
     moved = page.evaluate("window.espViewer.live.frame.lights[0]")

@@ -32,6 +32,10 @@ MOVE TO LIGHT (5 runs at 5 relative angles: MOVE_ANGLES, at distances spread by
     With reach_by < 1 only a creature that has arrived by then, and stays, earns full
     marks: held-out lights are further away in the same time, so training asks for
     speed to spare (the paper syllabus: reach_by 0.7, for lights 1.4 times as far).
+    With max_press m > 0 the score is multiplied by min(1, m / peak), peak = the hardest
+    floor force over 50 ms while measured, in body weights: a soft approach keeps its
+    score. ATTACK counts a blow only above the hardest step of this approach (esp.tasks.
+    fight, genome.gait_peak), so a heavy-footed approach leaves no blow to strike with.
 What cannot be cheated: the slack and statue twins (esp.tasks.twins) of each scenario
 are scored the same way and subtracted, so toppling towards the light or rotating as
 it falls earns nothing; a creature that does nothing scores 0 in every formula.
@@ -49,6 +53,7 @@ import numpy as np
 from esp.sim.rollout import Facing
 from esp.sim.world import Light, Scene
 from esp.tasks.registry import Scenario, Task, register_task
+from esp.tasks.strike import body_weight
 from esp.tasks.turning import heading_angles
 
 TO_ANGLES = (45.0, 135.0, -135.0, -45.0)
@@ -275,7 +280,8 @@ class MoveLightParams:
     approach at the end (1: only the end counts). distance_spread: s > 0 places the
     fixed lights at `distance` times MOVE_SPREAD (1, 1 - s, 1 + s, 1 + s, 1 - s), one
     factor per MOVE_ANGLES entry, so brightness alone cannot say how far away or how
-    well ahead a light is."""
+    well ahead a light is. max_press: m > 0 scales the score by min(1, m / peak floor
+    force in body weights), 0 leaves it alone."""
 
     duration: float = 12.0
     settle: float = 1.0
@@ -286,6 +292,7 @@ class MoveLightParams:
     sweep: float = 90.0
     reach_by: float = 1.0
     distance_spread: float = 0.0
+    max_press: float = 0.0
 
 
 def moving_light(params, start_angle: float = 0.0, sweep: float | None = None,
@@ -369,8 +376,12 @@ class MoveToLight(Task):
         d_by = distance_at(result, scenario, params.reach_by)
         fitness = 0.5 * (move_fitness(d0, d_by, passive, length)
                          + move_fitness(d0, d_end, passive, length))
+        peak = float(result.max_floor_force) / body_weight(built)
+        if params.max_press > 0 and peak > params.max_press:
+            fitness *= params.max_press / peak
         return fitness, {"start_distance": d0, "final_distance": d_end,
                          "closest_body_lengths": d_min / length,
                          "final_body_lengths": d_end / length,
-                         "reach_by_body_lengths": d_by / length, "passive_gain": passive}
+                         "reach_by_body_lengths": d_by / length, "passive_gain": passive,
+                         "peak_body_weights": peak}
 
