@@ -145,7 +145,7 @@ def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
 
     from esp.genome.codec import genome_to_dict
     from esp.method.control import measure_gait_peak
-    from esp.method.runner import _rivals, _with_gait_peak, stage_settings
+    from esp.method.runner import _rivals, _users, _with_gait_peak, stage_settings
 
     plan = RunPlan(syllabus=load_syllabus("paper"))
     strike = next(i for i, k in enumerate(plan.syllabus.skills) if k.task == "strike")
@@ -163,3 +163,10 @@ def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
     assert _rivals(plan.syllabus, "STRIKE") == ("MOVE TO LIGHT",)
     approach = _with_gait_peak(genome_to_dict(walker), settings, ("MOVE TO LIGHT",))
     assert 1.0 < approach["gait_peak"] <= peak
+    # ... in ATTACK's scenes as well as in the dark: an approach may walk harder at a disc.
+    users = _users(plan, "STRIKE")
+    assert [task for task, _ in users] == ["attack"]
+    at_disc = _with_gait_peak(genome_to_dict(walker), settings, ("MOVE TO LIGHT",), users)
+    assert at_disc["gait_peak"] == max(approach["gait_peak"], measure_gait_peak(
+        walker, settings.params_at(0), 0, ("MOVE TO LIGHT",), users))
+    assert at_disc["gait_peak"] >= approach["gait_peak"]

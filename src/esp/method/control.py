@@ -91,26 +91,31 @@ GAIT_SECONDS = 10.0  # long enough for a gait's hardest step, not just its first
 
 
 def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int = 0,
-                      skills: Sequence[str] | None = None) -> float | None:
+                      skills: Sequence[str] | None = None,
+                      scenes: Sequence[tuple[str, Mapping]] = ()) -> float | None:
     """The hardest the creature presses the floor with any of `skills` (default: all it
-    has) held at 1 alone for GAIT_SECONDS: body weights, averaged over 50 ms, the
-    largest over the strike task's floors (`params` are STRIKE's). None for a creature
-    with none of those skills or whose rollouts fail."""
+    has) held at 1 alone: body weights, averaged over 50 ms, the largest over the strike
+    task's floors for GAIT_SECONDS (`params` are STRIKE's) and over the scenarios of
+    each (task, params) in `scenes` -- the tasks that will use the strike, whose light
+    or target an approach may walk at harder than it walks in the dark. None for a
+    creature with none of those skills or whose rollouts fail."""
     from esp.tasks.strike import body_weight
 
-    request = EvalRequest(task="strike", params={**dict(params or {}),
-                                                 "duration": GAIT_SECONDS}, seed=seed)
-    _, _, scenarios, built, brain = prepare(genome, request)
+    requests = [EvalRequest(task="strike", params={**dict(params or {}),
+                                                   "duration": GAIT_SECONDS}, seed=seed)]
+    requests += [EvalRequest(task=task, params=dict(p), seed=seed) for task, p in scenes]
     peaks = []
-    for skill in genome.skills:
-        if skills is not None and skill.name not in skills:
-            continue
-        for scenario in scenarios:
-            result = run_scenario(built, brain, scenario,
-                                  drive=drive_nodes(genome, {skill.name: 1.0}))
-            if result.failure:
-                return None
-            peaks.append(float(result.max_floor_force) / body_weight(built))
+    for request in requests:
+        _, _, scenarios, built, brain = prepare(genome, request)
+        for skill in genome.skills:
+            if skills is not None and skill.name not in skills:
+                continue
+            for scenario in scenarios:
+                result = run_scenario(built, brain, scenario,
+                                      drive=drive_nodes(genome, {skill.name: 1.0}))
+                if result.failure:
+                    return None
+                peaks.append(float(result.max_floor_force) / body_weight(built))
     return max(peaks, default=None)
 
 

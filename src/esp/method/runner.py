@@ -107,16 +107,27 @@ def _rivals(syllabus: Syllabus, name: str) -> tuple[str, ...] | None:
     return tuple(out) or None
 
 
+def _users(plan: RunPlan, name: str) -> tuple[tuple[str, dict], ...]:
+    """(task, params) of every later skill that uses `name` (ATTACK uses STRIKE)."""
+    return tuple((k.task, stage_settings(plan, j, 1).params_at(0))
+                 for j, k in enumerate(plan.syllabus.skills) if name in k.uses)
+
+
 def _with_gait_peak(doc: dict, settings: EvolutionSettings,
-                    gaits: Sequence[str] | None = None) -> dict:
+                    gaits: Sequence[str] | None = None,
+                    scenes: Sequence[tuple[str, dict]] = ()) -> dict:
     """The STRIKE stage's start creature with its gait peak measured (once: a resumed
     run finds it already there), so STRIKE and ATTACK ask for blows above what it walks
     with. `gaits`: the skills a strike must stand out from, STRIKE's pandemonium rivals
-    (MOVE TO LIGHT in the paper syllabus: ATTACK approaches with it); default all."""
+    (MOVE TO LIGHT in the paper syllabus: ATTACK approaches with it); default all.
+    `scenes`: (task, params) of the skills that use the strike (`_users`): seed 2's
+    softer MOVE TO LIGHT pressed 3.47 body weights on STRIKE's dark floors and 4.15 walking
+    at ATTACK's disc, so a level from the dark alone let approach steps count as blows."""
     genome = genome_from_dict(doc, "<run>")
     if genome.gait_peak is not None or not genome.skills:
         return doc
-    peak = measure_gait_peak(genome, settings.params_at(0), eval_seed(settings.seed), gaits)
+    peak = measure_gait_peak(genome, settings.params_at(0), eval_seed(settings.seed), gaits,
+                             scenes)
     if peak is None:
         return doc
     return json.loads(json.dumps(genome_to_dict(replace(genome, gait_peak=peak)),
@@ -241,7 +252,8 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             continue
         if skill.task == "strike" and seed_doc is not None:
             seed_doc = _with_gait_peak(seed_doc, stage_settings(plan, i, 1),
-                                       _rivals(syllabus, skill.name))
+                                       _rivals(syllabus, skill.name),
+                                       _users(plan, skill.name))
         results = []
         for a in range(1, skill.attempts + 1):
             settings = stage_settings(plan, i, a)
