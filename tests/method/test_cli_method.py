@@ -150,8 +150,7 @@ uses = ["LEFT TURN", "RIGHT TURN"]
     stages = json.loads((zoo / "assess.json").read_text())["stages"]
     assert [s["chosen"] for s in stages] == ["start creature"] * 3 + ["TURN TO LIGHT"]
     assert [len(s["attempts"]) for s in stages] == [0, 0, 0, 1]
-    assert "| 1 (start) | - |" in (zoo / "README.md").read_text().replace(
-        "| 0 (start) | - |", "| 1 (start) | - |")
+    assert "| 0 (start) | - |" in (zoo / "README.md").read_text()
 
 
 @pytest.mark.parametrize("second, third, says", [
