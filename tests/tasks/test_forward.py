@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import creatures
 import pytest
 
-from esp.genome.codec import genome_to_dict
+from esp.genome.codec import genome_to_dict, load_genome
 from esp.tasks.evaluate import EvalRequest, evaluate, evaluate_genome
 from esp.tasks.locomotion import ForwardParams, forward_fitness
 
@@ -141,3 +142,22 @@ def test_five_floors_add_two_between_and_a_bad_count_names_the_field():
         with pytest.raises(InputError, match="floors"):
             get_task("forward").parse_params({"friction_spread": 0.4, "floors": bad},
                                              "syllabus.toml")
+
+
+def test_max_press_scales_a_hard_stepping_gait_by_its_hardest_step():
+    # zoo/forward walks pressing more than 1.5 body weights over 50 ms: max_press 1.5
+    # scales its score by 1.5 / peak; a cap above the peak changes nothing.
+    walker = load_genome(Path(__file__).parents[2] / "zoo" / "forward.json")
+
+    def run(max_press):
+        ev = evaluate_genome(walker, EvalRequest(task="forward", params={
+            "duration": 3.0, "max_press": max_press}))
+        assert ev.failure is None, ev.failure
+        return ev.details["scenarios"][0]
+
+    plain, soft = run(0.0), run(1.5)
+    loose = run(plain["peak_body_weights"] + 0.1)
+    assert plain["score"] > 0.2 and plain["peak_body_weights"] > 1.5
+    assert soft["peak_body_weights"] == plain["peak_body_weights"]
+    assert soft["score"] == pytest.approx(plain["score"] * 1.5 / plain["peak_body_weights"])
+    assert loose["score"] == plain["score"]

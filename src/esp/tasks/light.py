@@ -53,7 +53,7 @@ import numpy as np
 from esp.sim.rollout import Facing
 from esp.sim.world import Light, Scene
 from esp.tasks.registry import Scenario, Task, register_task
-from esp.tasks.strike import body_weight
+from esp.tasks.strike import press_scale
 from esp.tasks.turning import heading_angles
 
 TO_ANGLES = (45.0, 135.0, -135.0, -45.0)
@@ -376,9 +376,8 @@ class MoveToLight(Task):
         d_by = distance_at(result, scenario, params.reach_by)
         fitness = 0.5 * (move_fitness(d0, d_by, passive, length)
                          + move_fitness(d0, d_end, passive, length))
-        peak = float(result.max_floor_force) / body_weight(built)
-        if params.max_press > 0 and peak > params.max_press:
-            fitness *= params.max_press / peak
+        scale, peak = press_scale(result, built, params.max_press)
+        fitness *= scale
         return fitness, {"start_distance": d0, "final_distance": d_end,
                          "closest_body_lengths": d_min / length,
                          "final_body_lengths": d_end / length,

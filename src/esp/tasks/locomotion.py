@@ -8,7 +8,9 @@ earns nothing), less the larger displacement of its two twins (esp.tasks.twins: 
 muscle slack, and every muscle held at its mean activation), capped at s_max; e in
 [0, 1] is efficiency, 1 / (1 + cost of transport), with cost of transport = muscle work
 / (mass * g * distance). Speed is the primary factor; among creatures of about the same
-speed the efficient one wins.
+speed the efficient one wins. With `max_press` m > 0 the fitness is also multiplied by
+min(1, m / the hardest 50-ms floor force in body weights): a light-footed gait keeps
+its score, so that a later STRIKE's blow can be told from its steps.
 
 What cannot be cheated, and why:
 - measurement starts after `settle` seconds, and whatever distance a twin covers
@@ -32,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from esp.tasks.registry import Scenario, Task, flat_ground, register_task
+from esp.tasks.strike import press_scale
 
 GRAVITY = 9.81
 
@@ -42,7 +45,9 @@ class ForwardParams:
     step: speed discretisation (the paper's sigma), m/s. max_speed: s_max, m/s.
     friction_spread: s > 0 also trains on floors of friction 1 / (1 + s) and 1 + s
     (esp.tasks.registry.training_frictions); fitness is the mean over the floors.
-    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio."""
+    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio.
+    max_press: m > 0 scales the score by min(1, m / the hardest floor force over 50 ms
+    while measured, in body weights), 0 leaves it alone (esp.tasks.strike.press_scale)."""
 
     duration: float = 10.0
     settle: float = 1.0
@@ -50,6 +55,7 @@ class ForwardParams:
     max_speed: float = 1.5
     friction_spread: float = 0.0
     floors: int = 3
+    max_press: float = 0.0
 
 
 def forward_fitness(speed: float, efficiency: float, step: float, max_speed: float) -> float:
@@ -96,10 +102,12 @@ class ForwardLocomotion(Task):
         speed = distance / scenario.duration
         mass = float(built.model.body_subtreemass[built.root_body])
         eff = efficiency(float(result.muscle_work), mass, distance)
-        fitness = forward_fitness(speed, eff, params.step, params.max_speed)
+        scale, peak = press_scale(result, built, params.max_press)
+        fitness = scale * forward_fitness(speed, eff, params.step, params.max_speed)
         length = built.plan.body_length
         return fitness, {
             "speed": speed,
+            "peak_body_weights": peak,
             "passive_speed": passive_distance / scenario.duration,
             "efficiency": eff,
             "body_lengths_per_second": speed / length if length > 0 else 0.0,

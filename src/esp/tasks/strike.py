@@ -62,6 +62,17 @@ def body_weight(built) -> float:
     return float(built.model.body_subtreemass[built.root_body]) * gravity
 
 
+def press_scale(result, built, max_press: float) -> tuple[float, float]:
+    """(score factor, peak) of a gait task's `max_press` cap: peak is the hardest floor
+    force over 50 ms while measured, in body weights; the factor is min(1, max_press /
+    peak), or 1 with no cap (max_press 0). A softer gait keeps its score, so a blow can
+    later stand out from its steps (ATTACK's impact level sits above them)."""
+    peak = float(result.max_floor_force) / body_weight(built)
+    if max_press > 0 and peak > max_press:
+        return max_press / peak, peak
+    return 1.0, peak
+
+
 def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
                    ) -> float:
     """clip((peak - floor) / (max(floor, gait) + full_strike - floor), 0, 1) with
