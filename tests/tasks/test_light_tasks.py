@@ -28,6 +28,7 @@ from esp.tasks.light import (
     start_heading,
 )
 from esp.tasks.strike import StrikeParams, strike_fitness
+from esp.tasks.turning import keep_factor
 
 SEEKER = load_genome(Path(__file__).parents[2] / "zoo" / "light_seeker.json")
 
@@ -151,6 +152,24 @@ def test_a_strike_earns_less_from_a_creature_whose_gaits_already_press_as_hard()
     assert 0.0 < again.fitness < flap.fitness and figures["gait_body_weights"] == weakest
     assert again.fitness == pytest.approx(strike_fitness(
         weakest, figures["passive_body_weights"], StrikeParams().full_strike, weakest))
+
+
+def test_drift_tolerance_pays_a_strike_on_the_spot_not_a_bounding_gait():
+    # zoo/forward's gait presses the floor in every part, so STRIKE pays it, but it
+    # travels: with drift_tolerance its score is scaled by how far, in body lengths.
+    walker = load_genome(Path(__file__).parents[2] / "zoo" / "forward.json")
+
+    def run(tolerance):
+        ev = evaluate_genome(walker, EvalRequest(task="strike", params={
+            "duration": 3.0, "drift_tolerance": tolerance}))
+        assert ev.failure is None, ev.failure
+        return ev.details["scenarios"][0]
+
+    free, kept = run(0.0), run(0.5)
+    assert free["score"] > 0.1 and free["drift_body_lengths"] > 1.0
+    assert kept["score"] == pytest.approx(free["score"] * keep_factor(
+        free["drift_body_lengths"], 0.5))
+    assert kept["score"] < 0.25 * free["score"]
 
 
 def test_move_to_light_includes_a_light_that_moves_and_stops():

@@ -99,7 +99,7 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
     each (task, params) in `scenes` -- the tasks that will use the strike, whose light
     or target an approach may walk at harder than it walks in the dark. None for a
     creature with none of those skills or whose rollouts fail."""
-    from esp.tasks.strike import body_weight
+    from esp.tasks.registry import body_weight
 
     requests = [EvalRequest(task="strike", params={**dict(params or {}),
                                                    "duration": GAIT_SECONDS}, seed=seed)]

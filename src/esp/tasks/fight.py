@@ -51,8 +51,7 @@ from esp.tasks.light import (
     target_xy,
     wrong_turn,
 )
-from esp.tasks.registry import Scenario, Task, register_task
-from esp.tasks.strike import body_weight
+from esp.tasks.registry import Scenario, Task, body_weight, register_task
 
 ATTACK_ANGLES = (0.0, 90.0, 180.0, -90.0)
 RETREAT_ANGLES = (0.0, 20.0, -20.0, 50.0, -50.0, 120.0, -120.0)

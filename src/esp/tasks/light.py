@@ -52,8 +52,7 @@ import numpy as np
 
 from esp.sim.rollout import Facing
 from esp.sim.world import Light, Scene
-from esp.tasks.registry import Scenario, Task, register_task
-from esp.tasks.strike import press_scale
+from esp.tasks.registry import Scenario, Task, press_scale, register_task
 from esp.tasks.turning import heading_angles
 
 TO_ANGLES = (45.0, 135.0, -135.0, -45.0)

@@ -33,8 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from esp.tasks.registry import Scenario, Task, flat_ground, register_task
-from esp.tasks.strike import press_scale
+from esp.tasks.registry import Scenario, Task, flat_ground, press_scale, register_task
 
 GRAVITY = 9.81
 

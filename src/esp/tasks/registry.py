@@ -184,3 +184,20 @@ def get_task(name: str, source: str = "<argument>") -> Task:
 def task_names() -> list[str]:
     _load_builtin()
     return sorted(_TASKS)
+
+
+def body_weight(built) -> float:
+    """The creature's weight, N."""
+    gravity = float(np.linalg.norm(built.model.opt.gravity))
+    return float(built.model.body_subtreemass[built.root_body]) * gravity
+
+
+def press_scale(result, built, max_press: float) -> tuple[float, float]:
+    """(score factor, peak) of a gait task's `max_press` cap: peak is the hardest floor
+    force over 50 ms while measured, in body weights; the factor is min(1, max_press /
+    peak), or 1 with no cap (max_press 0). A softer gait keeps its score, so a blow can
+    later stand out from its steps (ATTACK's impact level sits above them)."""
+    peak = float(result.max_floor_force) / body_weight(built)
+    if max_press > 0 and peak > max_press:
+        return max_press / peak, peak
+    return 1.0, peak

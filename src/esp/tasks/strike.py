@@ -15,6 +15,8 @@ toppling or bouncing:
     passive  = max(1, the twins' largest peak)
     top      = max(passive, genome.gait_peak) + full_strike
     fitness  = clip((strike - passive) / (top - passive), 0, 1)
+               (with drift_tolerance t > 0, times 1 / (1 + (drift / t)^2), drift the
+               body lengths travelled: the paper's strike is a jump on the spot)
 so standing still scores 0, and a blow `full_strike` body weights beyond anything the
 body does without working its muscles, and beyond the hardest step of the gait it
 approaches with, in every part, scores 1. The score rises from the passive level, not
@@ -36,7 +38,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from esp.tasks.registry import Scenario, Task, flat_ground, register_task
+from esp.tasks.locomotion import horizontal_travel
+from esp.tasks.registry import Scenario, Task, body_weight, flat_ground, register_task
+from esp.tasks.turning import keep_factor
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -46,7 +50,10 @@ class StrikeParams:
     full marks; blows: the equal parts of the measured period that each need a blow.
     friction_spread: s > 0 also trains on floors of friction 1 / (1 + s) and 1 + s
     (esp.tasks.registry.training_frictions); fitness is the mean over the floors.
-    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio."""
+    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio.
+    drift_tolerance: t > 0 multiplies the score by 1 / (1 + (drift / t)^2), drift the
+    centre of mass's horizontal travel while measured in body lengths: a strike on the
+    spot, not a bounding gait (0: travel is free)."""
 
     duration: float = 3.0
     settle: float = 0.5
@@ -54,23 +61,7 @@ class StrikeParams:
     blows: int = 3
     friction_spread: float = 0.0
     floors: int = 3
-
-
-def body_weight(built) -> float:
-    """The creature's weight, N."""
-    gravity = float(np.linalg.norm(built.model.opt.gravity))
-    return float(built.model.body_subtreemass[built.root_body]) * gravity
-
-
-def press_scale(result, built, max_press: float) -> tuple[float, float]:
-    """(score factor, peak) of a gait task's `max_press` cap: peak is the hardest floor
-    force over 50 ms while measured, in body weights; the factor is min(1, max_press /
-    peak), or 1 with no cap (max_press 0). A softer gait keeps its score, so a blow can
-    later stand out from its steps (ATTACK's impact level sits above them)."""
-    peak = float(result.max_floor_force) / body_weight(built)
-    if max_press > 0 and peak > max_press:
-        return max_press / peak, peak
-    return 1.0, peak
+    drift_tolerance: float = 0.0
 
 
 def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
@@ -108,7 +99,11 @@ class Strike(Task):
         gait = float(scenario.info.get("gait_peak", 0.0))
         strike = float(peaks.min())
         fitness = strike_fitness(strike, passive, params.full_strike, gait)
+        drift = horizontal_travel(result)[0] / max(float(built.plan.body_length), 1e-6)
+        if params.drift_tolerance > 0:
+            fitness *= keep_factor(drift, params.drift_tolerance)
         return fitness, {"peak_body_weights": float(result.max_floor_force) / weight,
+                         "drift_body_lengths": drift,
                          "weakest_blow_body_weights": strike,
                          "blows_body_weights": [float(p) for p in peaks],
                          "passive_body_weights": passive, "gait_body_weights": gait}

@@ -91,9 +91,12 @@ def turn_fitness(rotation: float, passive: float, drift: float, duration: float,
     if duration <= 0 or params.max_rate <= 0:
         return 0.0
     rate = min(max((rotation - max(0.0, passive)) / duration, 0.0), params.max_rate)
-    tol = max(params.drift_tolerance, 1e-9)
-    keep = 1.0 / (1.0 + (drift / tol) ** 2)
-    return keep * rate / params.max_rate
+    return keep_factor(drift, params.drift_tolerance) * rate / params.max_rate
+
+
+def keep_factor(drift: float, tolerance: float) -> float:
+    """1 / (1 + (drift / tolerance)^2): 1 in place, 1/2 at `tolerance` (same units)."""
+    return 1.0 / (1.0 + (drift / max(tolerance, 1e-9)) ** 2)
 
 
 class _Turn(Task):
