@@ -75,6 +75,27 @@ def test_fight_or_flight_runs_disc_and_stack_scenes_on_their_own_models():
     assert [n.split()[0] for n in names] == ["disc", "stack"] * len(FIGHT_ANGLES)
 
 
+@pytest.mark.parametrize("task", ["attack", "retreat", "fight_or_flight"])
+def test_distance_spread_moves_targets_nearer_and_further_mirror_sides_opposite(task):
+    import numpy as np
+
+    spec = get_task(task)
+    rng = np.random.default_rng(0)
+    plain = spec.scenarios(spec.parse_params({}, "test"), rng)
+    spread = spec.scenarios(spec.parse_params({"distance_spread": 0.2}, "test"), rng)
+    assert [s.info for s in plain] == [
+        {**s.info, **({"distance": 2.5} if "distance" in s.info else {})} for s in spread]
+    by_angle = {}
+    for s in spread:
+        if "distance" in s.info:
+            by_angle.setdefault(s.info["angle"], set()).add(s.info["distance"])
+    assert {d for ds in by_angle.values() for d in ds} >= {2.0, 3.0}
+    for angle, ds in by_angle.items():
+        assert len(ds) == 1  # a direction's disc and stack are as far
+        if -angle in by_angle and angle > 0:
+            assert ds.pop() + by_angle[-angle].copy().pop() == pytest.approx(5.0)
+
+
 def test_striking_on_the_spot_earns_nothing_and_is_penalised_in_the_dark():
     ev = evaluate_genome(creatures.paddler(), EvalRequest(
         task="attack", params={"duration": 2.0, "impact_ratio": 1.05}))

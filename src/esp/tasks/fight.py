@@ -33,6 +33,9 @@ an ATTACK run, and one with the stack, scored as a RETREAT run): with f+ the mea
 directions of the better of the two scores and f- the mean of the worse,
     fitness  = (f+ + 2n f-) / (2n + 1)
 so one perfect worse-score is worth more than perfect better-scores everywhere.
+With distance_spread s > 0 (all three) the targets are not all `distance` away but
+distance * (1 + s * k), k from the *_SPREAD table of the task: a blow timed by how long
+the creature has walked misses, one timed by what it sees does not.
 """
 
 from __future__ import annotations
@@ -56,6 +59,11 @@ from esp.tasks.registry import Scenario, Task, body_weight, register_task
 ATTACK_ANGLES = (0.0, 90.0, 180.0, -90.0)
 RETREAT_ANGLES = (0.0, 20.0, -20.0, 50.0, -50.0, 120.0, -120.0)
 FIGHT_ANGLES = (0.0, 90.0, 180.0, -90.0)
+# With distance_spread s, each target is distance * (1 + s * k) away, k per angle; mirror
+# angles get opposite k, so neither side is always the near one (as MOVE_SPREAD).
+ATTACK_SPREAD = (1.0, 1.0, -1.0, -1.0)
+RETREAT_SPREAD = (0.0, 1.0, -1.0, -1.0, 1.0, 1.0, -1.0)
+FIGHT_SPREAD = ATTACK_SPREAD
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -69,7 +77,10 @@ class FightParams:
     approach_credit: shaping for ATTACK: the share of the approach a lit run with no
     impact earns (0: the task as the paper states it, no impact scores 0).
     impact_margin: body weights above the creature's gait peak (genome.gait_peak) that
-    an impact must reach, when that is above impact_ratio (ATTACK)."""
+    an impact must reach, when that is above impact_ratio (ATTACK).
+    distance_spread: s > 0 places each target at distance * (1 + s * k), k from
+    ATTACK_SPREAD / RETREAT_SPREAD / FIGHT_SPREAD per direction, so that when to strike
+    has to come from what the creature sees, not from how long it has walked."""
 
     duration: float = 12.0
     settle: float = 1.0
@@ -81,6 +92,7 @@ class FightParams:
     wrong_weight: float = 1.0
     approach_credit: float = 0.0
     impact_margin: float = 0.5
+    distance_spread: float = 0.0
 
 
 def impact_level(params, genome) -> float:
@@ -100,6 +112,13 @@ def target_scenario(params, kind: str, angle: float, distance: float | None = No
                     duration=params.duration, settle=params.settle,
                     impact_ratio=params.impact_ratio if kind == "disc" else 0.0,
                     info={"angle": angle, "distance": d, "stack": float(kind == "stack")})
+
+
+def spread_targets(params, kind: str, angles, spread) -> list[Scenario]:
+    """One `kind` target scenario per angle, at the distance its spread factor gives."""
+    return [target_scenario(params, kind, a, distance=params.distance
+                            * (1.0 + params.distance_spread * k))
+            for a, k in zip(angles, spread, strict=True)]
 
 
 def dark_scenario(params, name: str = "no light") -> Scenario:
@@ -210,7 +229,7 @@ class Attack(_Targeted):
     twins = ("slack",)
 
     def scenarios(self, params, rng: np.random.Generator):
-        return [target_scenario(params, "disc", a) for a in ATTACK_ANGLES] + [
+        return spread_targets(params, "disc", ATTACK_ANGLES, ATTACK_SPREAD) + [
             dark_scenario(params)]
 
     def needs_twins(self, params, scenario, result) -> bool:
@@ -232,7 +251,7 @@ class Retreat(_Targeted):
     twins = ("slack", "statue")
 
     def scenarios(self, params, rng: np.random.Generator):
-        return [target_scenario(params, "stack", a) for a in RETREAT_ANGLES]
+        return spread_targets(params, "stack", RETREAT_ANGLES, RETREAT_SPREAD)
 
     def needs_twins(self, params, scenario, result) -> bool:
         return retreat_needs_twins(result, scenario, params.early)
@@ -259,10 +278,9 @@ class FightOrFlight(_Targeted):
     twins = ("slack", "statue")
 
     def scenarios(self, params, rng: np.random.Generator):
-        out = []
-        for a in FIGHT_ANGLES:
-            out += [target_scenario(params, "disc", a), target_scenario(params, "stack", a)]
-        return out
+        discs = spread_targets(params, "disc", FIGHT_ANGLES, FIGHT_SPREAD)
+        stacks = spread_targets(params, "stack", FIGHT_ANGLES, FIGHT_SPREAD)
+        return [s for pair in zip(discs, stacks, strict=True) for s in pair]
 
     def needs_twins(self, params, scenario, result) -> bool:
         if scenario.info.get("stack"):
