@@ -150,7 +150,8 @@ uses = ["LEFT TURN", "RIGHT TURN"]
     stages = json.loads((zoo / "assess.json").read_text())["stages"]
     assert [s["chosen"] for s in stages] == ["start creature"] * 3 + ["TURN TO LIGHT"]
     assert [len(s["attempts"]) for s in stages] == [0, 0, 0, 1]
-    assert "| 0 (start) | - |" in (zoo / "README.md").read_text()
+    text = (zoo / "README.md").read_text()
+    assert "| 0 (start) | - |" in text and "came with the run's start creature" in text
 
 
 @pytest.mark.parametrize("second, third, says", [
@@ -184,8 +185,9 @@ def test_collect_writes_each_stage_champion_the_final_creature_and_their_assessm
     final = {s["skill"]: s for s in report["final"]["skills"]}
     for s in report["stages"]:
         assert s["assessment"]["results"] == final[s["skill"]]["results"]
-    assert "| 2 [02-left-turn.json](02-left-turn.json) | LEFT TURN |" in (
-        out / "README.md").read_text()
+    text = (out / "README.md").read_text()
+    assert "| 2 [02-left-turn.json](02-left-turn.json) | LEFT TURN |" in text
+    assert "start creature" not in text  # every stage evolved in this run
     # Scored again with the same code: the same figures.
     assert main(["collect", str(out), "--rescore"]) == 0
     again = json.loads((out / "assess.json").read_text())

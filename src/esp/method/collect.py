@@ -168,6 +168,9 @@ def readme(report: dict) -> str:
         lines.append(f"| {n} [{s['file']}]({s['file']}) | {s['skill']} | "
                      f"{len(s['attempts'])} ({runs}) | {best} | {s['fitness']:.3f} | "
                      f"{target} | {a['successes']}/{a['trials']} | {a['mean_score']:.3f} |")
+    if any(not s["attempts"] for s in report["stages"]):
+        lines += ["", "Stages with 0 attempts came with the run's start creature (`esp evolve "
+                  "--start`): it had learned them before this run, and their file is it."]
     lines += ["", "Held-out assessment of the final creature (`esp assess`):", "", "```",
               table(report["final"]), "```", ""]
     return "\n".join(lines)
