@@ -46,7 +46,7 @@ class ForwardParams:
     (esp.tasks.registry.training_frictions); fitness is the mean over the floors.
     floors: how many floors with s > 0 (odd, at least 3), spaced in ratio.
     max_press: m > 0 scales the score by min(1, m / the hardest floor force over 50 ms
-    while measured, in body weights), 0 leaves it alone (esp.tasks.strike.press_scale)."""
+    while measured, in body weights), 0 leaves it alone (esp.tasks.registry.press_scale)."""
 
     duration: float = 10.0
     settle: float = 1.0
