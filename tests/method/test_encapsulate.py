@@ -287,3 +287,27 @@ def test_a_later_stage_never_changes_what_an_earlier_skill_does_alone(seed):
     for muscle, control in before.items():
         assert np.array_equal(after[muscle], control), muscle
     assert all(not after[m].any() for m in after.keys() - before.keys())
+
+
+def test_a_copied_skill_drives_the_muscles_as_the_skill_does_whatever_its_sigma():
+    from pathlib import Path
+
+    from esp.genome.codec import load_genome
+    from esp.method.control import evaluate_driven
+    from esp.method.encapsulate import copy_skill
+    from esp.tasks.evaluate import evaluate_genome
+
+    turns = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "turns.json")
+    for skill, task in (("FORWARD LOCOMOTION", "forward"), ("LEFT TURN", "left_turn")):
+        request = EvalRequest(task=task, params={"duration": 2.0})
+        copied = copy_skill(turns, skill)
+        assert copied.skills == turns.skills  # nothing new is encapsulated
+        added = [n for n in copied.brain if n.id >= turns.next_id()]
+        assert added and not any(n.locked for n in added)
+        validate(copied)
+        # with every sigma at 0 the copy alone walks (or turns) exactly as the skill does
+        alone = evaluate_genome(copied, request)
+        assert alone.fitness > 0
+        assert alone.details == evaluate_driven(turns, request, {skill: 1.0}).details
+    assert evaluate_genome(turns, EvalRequest(task="forward",
+                                              params={"duration": 2.0})).fitness == 0.0

@@ -170,3 +170,27 @@ def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
     assert at_disc["gait_peak"] == max(approach["gait_peak"], measure_gait_peak(
         walker, settings.params_at(0), 0, ("MOVE TO LIGHT",), users))
     assert at_disc["gait_peak"] >= approach["gait_peak"]
+
+
+def test_a_stage_with_copies_starts_from_the_creature_and_from_its_copy(tmp_path):
+    import dataclasses
+    import sqlite3
+
+    syllabus = load_syllabus("turns")
+    right = dataclasses.replace(syllabus.skills[2], copies=("FORWARD LOCOMOTION",))
+    p = RunPlan(syllabus=dataclasses.replace(syllabus, skills=syllabus.skills[:2] + (right,)),
+                overrides={**TINY, "target_fitness": None})
+    assert run(tmp_path / "run", p).status == "finished"
+    con = sqlite3.connect(tmp_path / "run" / "run.db")
+    seeds = [json.loads(g) for (g,) in con.execute(
+        "select i.genome from individuals i join stages s on s.id = i.stage_id where "
+        "s.name = 'RIGHT TURN' and i.generation = 0 and i.origin = 'seed' order by i.idx")]
+    before = json.loads(con.execute(
+        "select c.genome from champions c join stages s on s.id = c.stage_id where "
+        "s.name = 'LEFT TURN' and c.kind = 'encapsulated'").fetchone()[0])
+    con.close()
+    assert len(seeds) == 2 and seeds[0] == before
+    forward = next(k for k in before["skills"] if k["name"] == "FORWARD LOCOMOTION")
+    own = [n for n in forward["nodes"] if next(
+        b for b in before["brain"] if b["id"] == n)["type"] != "gate"]
+    assert len(seeds[1]["brain"]) == len(before["brain"]) + len(own)

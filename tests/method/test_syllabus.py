@@ -75,6 +75,10 @@ def test_text_and_svg_show_order_dependencies_and_pandemonium(tmp_path):
     (('task = "right_turn"', 'task = "right_turn"\nallow = { body = true }'),
      "skill 'R'.allow.body", "only the first skill"),
     (('name = "demo"', 'name = "demo"\nsteps = 3'), "steps", "unknown key"),
+    (('task = "right_turn"', 'task = "right_turn"\ncopies = ["R"]'),
+     "skill 'R'.copies", "not a skill learned before it"),
+    (('task = "right_turn"', 'task = "right_turn"\ncopies = "F"'),
+     "skill 'R'.copies", "a list of skill names"),
 ])
 def test_every_mistake_names_file_skill_and_key(tmp_path, edit, field, words):
     old, new = edit
@@ -85,6 +89,15 @@ def test_every_mistake_names_file_skill_and_key(tmp_path, edit, field, words):
     assert err.value.source == str(path)
     assert err.value.field == field
     assert words in err.value.reason
+
+
+def test_copies_name_earlier_skills_and_survive_the_round_trip(tmp_path):
+    from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
+
+    s = load_syllabus(write(tmp_path, GOOD.replace(
+        'task = "right_turn"', 'task = "right_turn"\ncopies = ["F"]', 1)))
+    assert [k.copies for k in s.skills] == [(), (), ("F",)]
+    assert syllabus_from_dict(syllabus_to_dict(s), "again").skills == s.skills
 
 
 def test_a_missing_file_lists_the_built_in_syllabi(tmp_path):

@@ -144,3 +144,27 @@ def sigma_of(genome: Genome, skill: str) -> int:
     known = ", ".join(repr(k.name) for k in genome.skills) or "none"
     raise InputError("--drive", skill, f"the creature has no skill of that name "
                      f"(learned: {known})")
+
+
+def copy_skill(genome: Genome, name: str) -> Genome:
+    """The genome plus an unlocked copy of skill `name`'s own nodes, wired like them but
+    straight into the sigma nodes its gates feed, so the copy drives the muscles (and
+    earlier skills) as the skill does with its sigma at 1, whatever its sigma is. A new
+    stage may start from it (syllabus `copies`): a STRIKE grown out of the gait's own
+    oscillators starts at the gait's force, not at standing still."""
+    skill = next((k for k in genome.skills if k.name == name), None)
+    if skill is None:
+        sigma_of(genome, name)  # raises, naming the learned skills
+    by_id = {n.id: n for n in genome.brain}
+    gate_source = {g: by_id[g].inputs[0] for g in skill.nodes if by_id[g].type == "gate"}
+    own = [i for i in skill.nodes if i not in gate_source]
+    next_id = genome.next_id()
+    twin = {i: next_id + k for k, i in enumerate(own)}
+    copies = [replace(by_id[i], id=twin[i], locked=False,
+                      inputs=tuple(twin.get(s, s) for s in by_id[i].inputs)) for i in own]
+    brain = []
+    for n in genome.brain:
+        extra = tuple(twin.get(gate_source[s], gate_source[s]) for s in n.inputs
+                      if s in gate_source)
+        brain.append(replace(n, inputs=n.inputs + extra) if extra else n)
+    return replace(genome, brain=tuple(brain) + tuple(copies))

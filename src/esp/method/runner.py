@@ -34,7 +34,7 @@ from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_
 from esp.genome.codec import genome_from_dict, genome_to_dict, save_genome
 from esp.genome.mutate import Permissions
 from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
-from esp.method.encapsulate import encapsulate
+from esp.method.encapsulate import copy_skill, encapsulate
 from esp.method.syllabus import SkillSpec, Syllabus, syllabus_from_dict, syllabus_to_dict
 from esp.store.db import RunStore, kill_point
 from esp.tasks.evaluate import EvalRequest, evaluate
@@ -200,6 +200,17 @@ class PandemoniumEvaluate:
         return evaluate_genome(enc, request, drive=drive_nodes(enc, {self.skill: 1.0}))
 
 
+def _stage_seeds(seed_doc: dict | None, skill: SkillSpec) -> list[dict] | None:
+    """Generation 0's seed genomes: the creature so far, and for each skill the stage
+    `copies`, the creature with an unlocked copy of that skill's nodes (generation 0 is
+    then the seeds and mutants of each in turn)."""
+    if seed_doc is None:
+        return None
+    genome = genome_from_dict(seed_doc, "<run>")
+    return [seed_doc] + [json.loads(json.dumps(genome_to_dict(copy_skill(genome, name)),
+                                               sort_keys=True)) for name in skill.copies]
+
+
 def stage_evaluate(skill: SkillSpec, syllabus: Syllabus, plugins: tuple[str, ...]):
     """The evaluation function a stage's evolution uses (see PandemoniumEvaluate)."""
     groups = tuple(tuple(g) for g in syllabus.pandemonium)
@@ -263,7 +274,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                             evaluate_fn=stage_evaluate(skill, syllabus, plan.plugins),
                             store=store, stage=stage_name(skill.name, a),
                             variation=Variation(permissions=permissions(skill, syllabus)),
-                            seeds=[seed_doc] if seed_doc is not None else None,
+                            seeds=_stage_seeds(seed_doc, skill),
                             on_generation=on_generation)
             results.append((a, result))
             if result.reached_target or settings.target_fitness is None:

@@ -14,6 +14,8 @@ A syllabus is TOML (docs/method.md has the full format):
     allow = { muscles = true }       # what evolution may add: muscles, photoreceptors, body
     evolution = { generations = 40, target_fitness = 0.3 }   # settings for this stage
     attempts = 2                     # independent tries while the target is missed
+    copies = ["FORWARD LOCOMOTION"]  # earlier skills half of generation 0 starts from,
+                                     # as unlocked copies (esp.method.encapsulate.copy_skill)
 
 Loading validates everything before anything runs and explains each mistake with the
 file, the skill and the key (esp.errors.InputError).
@@ -33,7 +35,7 @@ from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_
 from esp.tasks.registry import get_task, load_plugins
 
 _TOP_KEYS = {"name", "description", "defaults", "skill", "pandemonium"}
-_SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts"}
+_SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies"}
 _ALLOW_KEYS = ("muscles", "photoreceptors", "body")
 # Settings a skill may not set in `evolution`: they come from `task` and `params`, or
 # (workers, executor) never change results and belong to the command line.
@@ -61,6 +63,7 @@ class SkillSpec:
     allow: Allow = field(default_factory=Allow)
     evolution: Mapping[str, Any] = field(default_factory=dict)
     attempts: int = 1
+    copies: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -110,7 +113,7 @@ def syllabus_to_dict(s: Syllabus) -> dict:
             "pandemonium": [list(g) for g in s.pandemonium],
             "skill": [{"name": k.name, "task": k.task, "uses": list(k.uses),
                        "params": dict(k.params), "evolution": dict(k.evolution),
-                       "attempts": k.attempts,
+                       "attempts": k.attempts, "copies": list(k.copies),
                        "allow": {a: getattr(k.allow, a) for a in _ALLOW_KEYS}}
                       for k in s.skills]}
 
@@ -241,6 +244,9 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     attempts = raw.get("attempts", 1)
     if isinstance(attempts, bool) or not isinstance(attempts, int) or attempts < 1:
         bad(f"{where}.attempts", f"must be an integer >= 1, got {attempts!r}")
+    copies = raw.get("copies", [])
+    if not isinstance(copies, list) or not all(isinstance(c, str) for c in copies):
+        bad(f"{where}.copies", "expected a list of skill names")
     allow_raw = raw.get("allow", {})
     if not isinstance(allow_raw, Mapping):
         bad(f"{where}.allow", "expected a table (muscles, photoreceptors, body)")
@@ -255,7 +261,8 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
         bad(f"{where}.allow.body", "only the first skill may change the body: segments and "
             "joints are locked once it is encapsulated (section 3.2)")
     return SkillSpec(name=name, task=task, params=dict(params), uses=tuple(uses),
-                     allow=Allow(**values), evolution=dict(evolution), attempts=attempts)
+                     allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
+                     copies=tuple(copies))
 
 
 def _check_uses(skills: list[SkillSpec], source: str) -> None:
@@ -289,6 +296,10 @@ def _check_uses(skills: list[SkillSpec], source: str) -> None:
                 raise InputError(source, f"{_where(s.name)}.uses",
                                  f"uses {u!r}, which is not learned before it; list "
                                  f"{u!r} earlier in the file")
+        for c in s.copies:
+            if c not in names[:i]:
+                raise InputError(source, f"{_where(s.name)}.copies",
+                                 f"copies {c!r}, which is not a skill learned before it")
 
 
 def _pandemonium(raw: Any, names: list[str], source: str) -> tuple[tuple[str, ...], ...]:
