@@ -115,7 +115,10 @@ def test_second_writer_is_refused_and_ctrl_c_says_how_to_resume(tmp_path):
     proc = subprocess.Popen(esp_args("evolve", "--out", folder, "--workers", 2,
                                      "--population", 4, "--generations", 500,
                                      "--param", "duration=0.5"),
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            # a suite started in the background (`cmd &`) ignores SIGINT,
+                            # and a child would inherit that: it must hear Ctrl-C
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         deadline = time.monotonic() + 60
         while check_consistent(folder, 4) < 1 and time.monotonic() < deadline:
