@@ -118,7 +118,9 @@ def test_ctrl_c_stops_cleanly_and_resume_finishes_the_run(tmp_path, workers):
     proc = subprocess.Popen(
         [sys.executable, "-m", "esp.cli", "evolve", "--out", str(run), "--population", "4",
          "--generations", "40", "--workers", workers, "--param", "duration=0.5"],
-        stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+        stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+        # a suite run as a background job ignores SIGINT; the child must hear Ctrl-C
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     # Progress lines arrive one per generation when stderr is not a terminal.
     first = proc.stderr.readline()
     assert first.startswith("generation 0 (1/40)")
