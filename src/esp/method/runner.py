@@ -206,9 +206,12 @@ def _stage_seeds(seed_doc: dict | None, skill: SkillSpec) -> list[dict] | None:
     then the seeds and mutants of each in turn)."""
     if seed_doc is None:
         return None
-    genome = genome_from_dict(seed_doc, "<run>")
-    return [seed_doc] + [json.loads(json.dumps(genome_to_dict(copy_skill(genome, name)),
-                                               sort_keys=True)) for name in skill.copies]
+    seeds = [seed_doc]
+    if skill.copies:
+        genome = genome_from_dict(seed_doc, "<run>")
+        seeds += [json.loads(json.dumps(genome_to_dict(copy_skill(genome, name)),
+                                        sort_keys=True)) for name in skill.copies]
+    return seeds
 
 
 def stage_evaluate(skill: SkillSpec, syllabus: Syllabus, plugins: tuple[str, ...]):
