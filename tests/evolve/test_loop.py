@@ -9,7 +9,7 @@ import pytest
 from esp.errors import RunError
 from esp.evolve.executors import ProcessExecutor, SerialExecutor
 from esp.evolve.loop import evolve
-from esp.evolve.population import Variation, diversity
+from esp.evolve.population import Variation, diversity, initial_population
 from esp.evolve.settings import EvolutionSettings, ShapingStage
 from esp.store.db import RunStore
 
@@ -94,6 +94,28 @@ def test_seed_genomes_start_generation_zero():
     first, *rest = result.population
     assert first.origin == "seed" and first.genome == seed
     assert all(p.origin == "mutation" and p.parents == (0,) for p in rest)
+
+
+def test_fresh_networks_give_part_of_generation_zero_a_new_network_on_the_seed():
+    from esp.genome.codec import genome_from_dict
+
+    seed = Variation().random(np.random.default_rng(11))
+    plain = initial_population(SETTINGS, Variation(), [seed])
+    settings = EvolutionSettings(**{**SETTINGS.__dict__, "fresh_networks": 0.5,
+                                    "population": 11})
+    population = initial_population(settings, Variation(), [seed])
+    origins = [p.origin for p in population]
+    assert origins == ["seed"] + ["mutation"] * 5 + ["fresh"] * 5
+    before = genome_from_dict(seed).brain
+    for ind in population[6:]:
+        assert ind.parents == (0,)
+        brain = genome_from_dict(ind.genome).brain
+        # the seed's own nodes are still there, only muscles were rewired; new nodes follow
+        assert [n.id for n in brain[:len(before)]] == [n.id for n in before]
+        assert len(brain) > len(before)
+    assert len({p.genome["brain"].__repr__() for p in population[6:]}) == 5
+    # without the option nothing changes
+    assert [p.origin for p in plain] == ["seed"] + ["mutation"] * (SETTINGS.population - 1)
 
 
 def test_same_results_with_serial_one_and_two_worker_processes(tmp_path):

@@ -311,3 +311,35 @@ def test_a_copied_skill_drives_the_muscles_as_the_skill_does_whatever_its_sigma(
         assert alone.details == evaluate_driven(turns, request, {skill: 1.0}).details
     assert evaluate_genome(turns, EvalRequest(task="forward",
                                               params={"duration": 2.0})).fitness == 0.0
+
+
+def test_a_fresh_network_drives_every_muscle_through_its_sigma_with_every_skill_off():
+    from pathlib import Path
+
+    from esp.genome.codec import load_genome
+    from esp.genome.random import random_skill_network
+    from esp.method.encapsulate import muscle_sigma_ids
+
+    turns = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "turns.json")
+    fresh = random_skill_network(np.random.default_rng(3), turns)
+    again = random_skill_network(np.random.default_rng(3), turns)
+    assert fresh == again
+    validate(fresh)
+    assert fresh.skills == turns.skills and fresh.muscles == turns.muscles
+    old = {n.id: n for n in turns.brain}
+    new_ids = {n.id for n in fresh.brain} - set(old)
+    assert new_ids and not any(n.locked for n in fresh.brain if n.id in new_ids)
+    sigmas = muscle_sigma_ids(turns)
+    for n in fresh.brain:
+        if n.id in new_ids:
+            continue
+        if n.id in sigmas:  # one more input, from the new network
+            assert n.inputs[:-1] == old[n.id].inputs and n.inputs[-1] in new_ids
+        else:
+            assert n == old[n.id]
+    # every skill off: the original body lies still, the fresh network moves its muscles
+    request = EvalRequest(task="forward", params={"duration": 2.0})
+    for genome, moves in ((turns, False), (fresh, True)):
+        task, params, scenarios, built, brain = prepare(genome, request)
+        controls = np.asarray(run_scenario(built, brain, scenarios[0]).controls)
+        assert (controls.std(axis=0) > 0.05).all() == moves

@@ -22,14 +22,14 @@ from esp.genome.codec import genome_from_dict, genome_to_dict
 from esp.genome.crossover import crossover, graft
 from esp.genome.limits import MorphologyLimits
 from esp.genome.mutate import MutationRates, Permissions, mutate
-from esp.genome.random import random_genome
+from esp.genome.random import random_genome, random_skill_network
 
 # The `purpose` entry of every SeedSequence, so streams never overlap.
 PURPOSE_INIT = 0
 PURPOSE_BREED = 1
 PURPOSE_EVAL = 2
 
-ORIGINS = ("random", "seed", "elite", "mutation", "crossover", "graft")
+ORIGINS = ("random", "seed", "fresh", "elite", "mutation", "crossover", "graft")
 
 
 def rng_for(seed: int, generation: int, index: int, purpose: int) -> np.random.Generator:
@@ -71,6 +71,11 @@ class Variation:
 
     def random(self, rng: np.random.Generator) -> dict:
         return _plain(genome_to_dict(random_genome(rng, limits=self.limits)))
+
+    def fresh(self, genome: dict, rng: np.random.Generator) -> dict:
+        """The genome with a random network of new nodes driving its muscles."""
+        return _plain(genome_to_dict(random_skill_network(rng, _decode(genome),
+                                                          limits=self.limits)))
 
     def mutate(self, genome: dict, rng: np.random.Generator) -> dict:
         g = mutate(_decode(genome), rng, rates=self.rates, permissions=self.permissions,
@@ -117,9 +122,11 @@ def initial_population(settings: EvolutionSettings, variation: Variation,
     """Generation 0: random genomes (`population * initial_factor` of them: most random
     creatures cannot move at all, so a wider first draw gives selection more to start
     from), or the given seed genomes followed by mutants of them (seed i % len(seeds))
-    up to the population size."""
+    up to the population size, the last `fresh_networks` of those instead the seed with
+    a random network of new nodes (Variation.fresh)."""
     out: list[Individual] = []
     size = settings.population if seeds else settings.population * settings.initial_factor
+    fresh_from = size - round(settings.fresh_networks * (size - len(seeds or ())))
     for index in range(size):
         rng = rng_for(settings.seed, 0, index, PURPOSE_INIT)
         if not seeds:
@@ -127,6 +134,10 @@ def initial_population(settings: EvolutionSettings, variation: Variation,
         elif index < len(seeds):
             out.append(Individual(genome=_plain(seeds[index]), origin="seed",
                                   parents=(index,)))
+        elif index >= fresh_from:
+            k = index % len(seeds)
+            out.append(Individual(genome=variation.fresh(_plain(seeds[k]), rng),
+                                  origin="fresh", parents=(k,)))
         else:
             k = index % len(seeds)
             out.append(Individual(genome=variation.mutate(_plain(seeds[k]), rng),

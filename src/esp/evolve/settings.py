@@ -55,6 +55,10 @@ class EvolutionSettings:
     elite: int = _opt(3, "best individuals copied unchanged into the next generation", cli=True)
     initial_factor: int = _opt(
         1, "generation 0 holds population x this many random creatures", cli=True)
+    fresh_networks: float = _opt(
+        0.0, "of a generation 0 grown from seed genomes (a later ESP stage), the fraction "
+        "that is a seed given a random network of new nodes driving every muscle "
+        "(esp.genome.random.random_skill_network) instead of a mutant of it", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     survivors: float = _opt(
         0.25, "fraction of each generation, best first, that may become parents", cli=True)
@@ -252,6 +256,8 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("selection", f"must be one of {', '.join(SELECTIONS)}, got {s.selection!r}")
     if not 1 <= s.initial_factor <= 100:
         bad("initial_factor", f"must be in [1, 100], got {s.initial_factor}")
+    if not 0.0 <= s.fresh_networks <= 1.0:
+        bad("fresh_networks", f"must be in [0, 1], got {s.fresh_networks}")
     if not 0.0 < s.survivors <= 1.0:
         bad("survivors", f"must be in (0, 1], got {s.survivors}")
     for name in ("crossover_rate", "graft_rate"):

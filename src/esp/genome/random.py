@@ -221,7 +221,71 @@ def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, i
                   partner: dict[int, tuple[int, bool]] | None = None,
                   oscillate: bool = False) -> Genome:
     brain = list(genome.brain)
-    next_id = genome.next_id()
+    muscles = [n for n in brain if n.type == "muscle"]
+    new_nodes, drivers = _random_network(rng, brain, muscles, genome.next_id(), counts,
+                                         limits, partner, oscillate)
+    wired = {n.id: replace(n, inputs=(drivers[n.id],)) for n in muscles}
+    brain = [wired.get(n.id, n) for n in brain]
+    return replace(genome, brain=tuple(brain + new_nodes))
+
+
+def random_skill_network(rng: np.random.Generator, genome: Genome,
+                         limits: MorphologyLimits = DEFAULT_LIMITS,
+                         internal_nodes: tuple[int, int] = (5, 25)) -> Genome:
+    """The creature with a random network of new nodes driving every muscle, drawn as a
+    first creature's brain is (oscillators straight into the muscles, antagonists on a
+    joint in antiphase, mirrored limbs in step). Each driver becomes one more input of
+    the sigma node in front of its muscle (esp.method.encapsulate), or the input of a
+    muscle that has none yet. Earlier skills are untouched: their gates still feed the
+    same sigma nodes, and with every skill switched off the new network alone moves the
+    body. A later stage's generation 0 may so hold creatures with a rhythm of their own
+    (EvolutionSettings.fresh_networks) instead of only mutants of the start creature,
+    whose new skill starts from no nodes at all."""
+    brain = list(genome.brain)
+    by_id = {n.id: n for n in brain}
+    muscles = [n for n in brain if n.type == "muscle"]
+    new_nodes, drivers = _random_network(rng, brain, muscles, genome.next_id(),
+                                         internal_nodes, limits, _muscle_partners(genome),
+                                         oscillate=True)
+    changed: dict[int, BrainNode] = {}
+    for n in muscles:
+        front = by_id.get(n.inputs[0]) if n.inputs else None
+        if front is not None and front.type == "sigma":
+            sigma = changed.get(front.id, front)
+            changed[front.id] = replace(sigma, inputs=sigma.inputs + (drivers[n.id],))
+        else:
+            changed[n.id] = replace(n, inputs=(drivers[n.id],))
+    brain = [changed.get(n.id, n) for n in brain]
+    return replace(genome, brain=tuple(brain + new_nodes))
+
+
+def _muscle_partners(genome: Genome) -> dict[int, tuple[int, bool]]:
+    """muscle gene -> (gene it follows, in antiphase?), as random_genome pairs them: the
+    later muscles of a joint oppose its first; a reflected twin joint's muscles (same
+    parent, child and anchor) follow the original's, in order, in step."""
+    on_joint: dict[int, list[int]] = {}
+    for m in sorted(genome.muscles, key=lambda m: m.id):
+        on_joint.setdefault(m.joint, []).append(m.id)
+    out: dict[int, tuple[int, bool]] = {}
+    for ids in on_joint.values():
+        for other in ids[1:]:
+            out[other] = (ids[0], True)
+    joints = sorted(genome.joints, key=lambda j: j.id)
+    for k, a in enumerate(joints):
+        for b in joints[k + 1:]:
+            twin = (a.parent, a.child, tuple(a.anchor)) == (b.parent, b.child, tuple(b.anchor))
+            if twin and a.reflect != b.reflect:
+                for x, y in zip(on_joint.get(a.id, []), on_joint.get(b.id, []), strict=False):
+                    out.setdefault(y, (x, False))
+    return out
+
+
+def _random_network(rng: np.random.Generator, brain: list[BrainNode],
+                    muscles: list[BrainNode], next_id: int, counts: tuple[int, int],
+                    limits: MorphologyLimits, partner: dict[int, tuple[int, bool]] | None,
+                    oscillate: bool) -> tuple[list[BrainNode], dict[int, int]]:
+    """New source and processing nodes (ids from `next_id`) and, per muscle node id, the
+    node that drives it."""
     room = limits.max_brain_nodes - len(brain)
     total = min(int(rng.integers(counts[0], counts[1] + 1)), room)
     n_sources = max(1, min(total, int(rng.integers(2, 7))))
@@ -254,12 +318,11 @@ def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, i
     chosen: dict[tuple[int, int], int] = {}
     inverted: dict[int, int] = {}
     budget = counts[1] - len(sources) - len(processing)
-    wired = []
+    driving: dict[int, int] = {}
     # `oscillate`: drivers straight from oscillators (a muscle fed a near-constant signal
     # never moves its limb).
     pool = [n.id for n in sources if n.type == "sinusoidal"] if oscillate else drivers
-    for n in sorted((n for n in brain if n.type == "muscle"),
-                    key=lambda n: (n.ref.gene, n.ref.instance)):
+    for n in sorted(muscles, key=lambda n: (n.ref.gene, n.ref.instance)):
         driver = pool[int(rng.integers(len(pool)))]
         follow = partner.get(n.ref.gene)
         if follow is not None and (follow[0], n.ref.instance) in chosen:
@@ -275,7 +338,5 @@ def _random_brain(rng: np.random.Generator, genome: Genome, counts: tuple[int, i
                 next_id += 1
                 budget -= 1
         chosen[(n.ref.gene, n.ref.instance)] = driver
-        wired.append(replace(n, inputs=(driver,)))
-    by_id = {n.id: n for n in wired}
-    brain = [by_id.get(n.id, n) for n in brain]
-    return replace(genome, brain=tuple(brain + sources + processing))
+        driving[n.id] = driver
+    return sources + processing, driving

@@ -44,7 +44,7 @@ CREATE TABLE individuals (
     genome TEXT NOT NULL,             -- genome JSON document
     fitness REAL NOT NULL,
     failure TEXT,                     -- reason, NULL when the evaluation succeeded
-    origin TEXT NOT NULL,             -- random, seed, elite, mutation, crossover, graft
+    origin TEXT NOT NULL,             -- random, seed, fresh, elite, mutation, crossover, graft
     parents TEXT NOT NULL,            -- JSON list of indices in the previous generation
     evaluated INTEGER NOT NULL,       -- 0 when an elite kept its earlier fitness
     PRIMARY KEY (stage_id, generation, idx),
