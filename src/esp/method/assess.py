@@ -68,8 +68,9 @@ CRITERIA: dict[str, Criterion] = {
                                test=lambda i: i["closest_body_lengths"] <= 1.0),
     "strike": Criterion(
         text=f"a blow ATTACK counts (at least {IMPACT:g} body weights over 50 ms, and "
-             f"{MARGIN:g} more than its gaits press) in every second, 1 body weight more "
-             "than its twins produce", test=_counted_blow),
+             f"{MARGIN:g} more than its gaits press) in every part of the trial the task "
+             "asks one in (`blows`), 1 body weight more than its twins produce",
+        test=_counted_blow),
     "attack": Criterion(
         text="first strong impact within one body length of the target; none in the dark",
         test=lambda i: (not i["impact"]) if i.get("dark")

@@ -3,13 +3,14 @@ paper's creature jumps), new muscles allowed.
 
 Measured from contact forces, averaged over esp.sim.rollout.IMPACT_WINDOW (50 ms), so
 what counts is the impulse of a blow, not the one-step contact spikes a walking gait
-makes (`RolloutResult.floor_mean`, N, one average per recorded frame). A strike must be
-one the creature can deliver whenever the skill is switched on, not a single blow out of
-its starting pose: the measured period is cut into `blows` equal parts, and the strike
-is the weakest part's peak. A creature resting on the floor presses with its weight
-W = m g, so the strike is counted in body weights beyond that, less what its twins
-(esp.tasks.twins: muscles slack, muscles held at their mean) produce by falling,
-toppling or bouncing:
+makes (`RolloutResult.floor_mean`, N, one average per recorded frame). With `blows` > 1
+(the default 3) a strike must come again and again: the measured period is cut into
+`blows` equal parts, and the strike is the weakest part's peak. With 1 it is the
+hardest blow of the period, the paper's single jump (the paper syllabus: no body tried
+had a blow above ATTACK's level in every second; each had one). A creature resting on
+the floor presses with its weight W = m g, so the strike is counted in body weights
+beyond that, less what its twins (esp.tasks.twins: muscles slack, muscles held at their
+mean) produce by falling, toppling or bouncing:
     peak_k   = largest averaged floor force in part k / W
     strike   = min_k peak_k
     passive  = max(1, the twins' largest peak)
