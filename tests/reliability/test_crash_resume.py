@@ -80,10 +80,12 @@ def random_kills(tmp_path, reference, run_seconds: float, trials: int, seed: int
         folder = tmp_path / f"run{trial}"
         evolve_args = ["--workers", 2, *ARGS]
         command = ["evolve", "--out", folder, *evolve_args]
-        for _ in range(2):
-            # The first kill lands within the run's measured length; the resume's kill
-            # may miss a resume with little left to do, which is counted, not failed.
-            status, workers = kill_after(command, rng.uniform(0.05, 0.8) * run_seconds)
+        for attempt in range(2):
+            # The first kill lands well within the run's measured length (measured on a
+            # shared machine, so a later run may go faster); the resume's kill may miss
+            # a resume with little left to do, which is counted, not failed.
+            latest = 0.6 if attempt == 0 else 0.8
+            status, workers = kill_after(command, rng.uniform(0.05, latest) * run_seconds)
             if status is not None:
                 assert status == 0
                 break
