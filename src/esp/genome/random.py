@@ -235,12 +235,13 @@ def random_skill_network(rng: np.random.Generator, genome: Genome,
     """The creature with a random network of new nodes driving every muscle, drawn as a
     first creature's brain is (oscillators straight into the muscles, antagonists on a
     joint in antiphase, mirrored limbs in step). Each driver becomes one more input of
-    the sigma node in front of its muscle (esp.method.encapsulate), or the input of a
-    muscle that has none yet. Earlier skills are untouched: their gates still feed the
-    same sigma nodes, and with every skill switched off the new network alone moves the
-    body. A later stage's generation 0 may so hold creatures with a rhythm of their own
-    (EvolutionSettings.fresh_networks) instead of only mutants of the start creature,
-    whose new skill starts from no nodes at all."""
+    the sigma node in front of its muscle (esp.method.encapsulate), or, for a muscle with
+    no sigma node in front (a creature with no skill yet), its only input. Earlier
+    skills are untouched: their gates still feed the same sigma nodes, and with every
+    skill switched off the new network alone moves the body. A later stage's generation
+    0 may so hold creatures with a rhythm of their own (EvolutionSettings.fresh_networks)
+    instead of only mutants of the start creature, whose new skill starts from no nodes
+    at all."""
     brain = list(genome.brain)
     by_id = {n.id: n for n in brain}
     muscles = [n for n in brain if n.type == "muscle"]
