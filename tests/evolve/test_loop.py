@@ -113,7 +113,7 @@ def test_fresh_networks_give_part_of_generation_zero_a_new_network_on_the_seed()
         # the seed's own nodes are still there, only muscles were rewired; new nodes follow
         assert [n.id for n in brain[:len(before)]] == [n.id for n in before]
         assert len(brain) > len(before)
-    assert len({p.genome["brain"].__repr__() for p in population[6:]}) == 5
+    assert len({repr(p.genome["brain"]) for p in population[6:]}) == 5  # all different
     # without the option nothing changes
     assert [p.origin for p in plain] == ["seed"] + ["mutation"] * (SETTINGS.population - 1)
 
