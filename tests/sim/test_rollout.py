@@ -160,3 +160,30 @@ def test_rollout_through_built_model_uses_plan_rest_lengths():
     spec = compile_brain(genome, [m.ref for m in plan.muscles], [])
     result = rollout(built, spec, Scene(), RolloutConfig(duration=0.2, settle=0.1))
     assert result.failure is None and result.xpos.shape[1] == len(plan.segments)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_settle_drive_holds_other_values_until_measurement_starts(backend):
+    ix, spec = _creature()
+    scene = Scene(lights=(Light(position=(1.0, 0.0, 0.2)),))
+    # muscle 0 on while settling, off once measured; muscle 1 held (on) only while settling
+    config = RolloutConfig(duration=0.3, settle=0.2, record_every=5, drive={500: 0.0},
+                           settle_drive={500: 1.0, 501: 1.0})
+    result = rollout(ix, spec, scene, config, backend=backend)
+    settling, measured = result.times < 0.2 - 1e-9, result.times > 0.2 + 1e-9
+    assert settling.any() and measured.any()
+    assert np.all(result.controls[settling][:, :2] == 1.0)
+    assert np.all(result.controls[measured][:, :2] == 0.0)
+    # without settle_drive the drive holds from the first step
+    plain = rollout(ix, spec, scene, dataclasses.replace(config, settle_drive=None),
+                    backend=backend)
+    assert np.all(plain.controls[:, 0] == 0.0)
+
+
+def test_settle_drive_gives_the_same_rollout_on_both_backends():
+    ix, spec = _creature(seed=5)
+    scene = Scene(lights=(Light(position=(1.0, 0.0, 0.2)),))
+    config = RolloutConfig(duration=0.4, settle=0.3, drive={501: 1.0},
+                           settle_drive={500: 1.0, 502: 0.5})
+    a, b = (rollout(ix, spec, scene, config, backend=k) for k in BACKENDS)
+    assert np.array_equal(a.outputs, b.outputs) and np.array_equal(a.xpos, b.xpos)

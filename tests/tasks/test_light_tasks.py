@@ -254,3 +254,36 @@ def test_a_single_blow_is_no_strike_the_weakest_part_counts():
     force[(times > 1.7) & (times < 1.8)] = 50.0
     force[(times > 2.9) & (times < 3.0)] = 55.0
     assert part_peaks(once, 0.5, 3).tolist() == [60.0, 50.0, 55.0]
+
+
+def test_a_lead_in_walks_with_forward_locomotion_alone_then_strikes():
+    from esp.method.assess import heldout_scenarios
+    from esp.method.control import drive_nodes
+    from esp.tasks.evaluate import prepare, run_scenario
+
+    creature = load_genome(Path(__file__).parents[2] / "zoo" / "paper-s3" / "06-strike.json")
+    params = {"duration": 1.0, "settle": 0.5, "friction_spread": 0.4, "lead_in": 0.6}
+    request = EvalRequest(task="strike", params=params)
+    task, parsed, scenarios, built, brain = prepare(creature, request)
+    assert [round(s.settle, 3) for s in scenarios] == [1.1, 1.3, 1.5]  # 0.6 (1 + k / 3)
+    assert "walked 0.80 s" in scenarios[1].name
+    sigma = {k.name: brain.row(k.sigma) for k in creature.skills}
+    result = run_scenario(built, brain, scenarios[0], drive=drive_nodes(creature,
+                                                                          {"STRIKE": 1.0}))
+    walking, striking = result.times < 1.1 - 1e-9, result.times > 1.1 + 1e-9
+    out = result.outputs
+    assert np.all(out[walking, sigma["FORWARD LOCOMOTION"]] == 1.0)
+    assert np.all(out[walking][:, [sigma[n] for n in sigma if n != "FORWARD LOCOMOTION"]]
+                  == 0.0)
+    assert np.all(out[striking, sigma["STRIKE"]] == 1.0)
+    assert np.all(out[striking, sigma["FORWARD LOCOMOTION"]] == 0.0)
+    # it walked: the centre of mass moved further than standing through the settle does
+    start = int(np.flatnonzero(result.times >= 0.5)[0])
+    assert np.hypot(*(result.com[~striking][-1, :2] - result.com[start, :2])) > 0.05
+    # held-out walks fall between and beyond the trained ones
+    held = heldout_scenarios("strike", parsed, 1)
+    assert [round(s.settle - 0.5, 3) for s in held] == [0.675, 0.825, 0.975, 1.125]
+    # a creature without FORWARD LOCOMOTION stands through the lead-in
+    stand = task.adapt(parsed, scenarios, creatures.paddler(), None)
+    assert all(s.settle_drive is None for s in stand)
+    assert evaluate_genome(creatures.paddler(), request).failure is None

@@ -25,6 +25,7 @@ from esp.tasks.evaluate import EvalRequest
 from esp.tasks.fight import FightParams, dark_scenario, target_scenario
 from esp.tasks.light import light_scenarios, moving_light
 from esp.tasks.registry import Scenario, get_task
+from esp.tasks.strike import with_lead_in
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -112,6 +113,9 @@ def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
             sc.append(Scenario(name=f"floor friction {friction:g}",
                                scene=Scene(floor_friction=friction),
                                duration=params.duration, settle=params.settle))
+        if task == "strike" and params.lead_in > 0:  # walks between and beyond training's
+            sc = [with_lead_in(s, params, params.lead_in * (1.0 + (k + 0.5) / len(sc)))
+                  for k, s in enumerate(sc)]
     elif task in ("turn_to_light", "turn_from_light"):
         angles = (20.0, -20.0, 90.0, -90.0, 165.0, -165.0) if task == "turn_to_light" else (
             5.0, -5.0, 45.0, -45.0, 110.0, -110.0, 180.0)

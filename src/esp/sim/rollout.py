@@ -161,7 +161,9 @@ class RolloutConfig:
     (t, position) waypoints linearly interpolated in brain time (held beyond the ends);
     impact_force: N, a measured step whose averaged creature-floor force reaches it is a
     ground impact (`impact_step`); 0 records none. facing: lay the scene out again when
-    measurement starts (Facing); None keeps it where it is."""
+    measurement starts (Facing); None keeps it where it is. settle_drive: node id ->
+    value held while settling in place of `drive` (None: `drive` throughout); a node
+    held in one phase only keeps its `drive` value while settling, or 0 once measured."""
 
     duration: float
     settle: float = 0.5
@@ -170,6 +172,7 @@ class RolloutConfig:
     light_paths: Sequence[LightPath | None] | None = None
     impact_force: float = 0.0
     facing: Facing | None = None
+    settle_drive: Mapping[int, float] | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -266,31 +269,45 @@ def rollout(
         d.mocap_pos[mocap] = light.position
     for target, mocap in zip(targets, index.target_mocap, strict=True):
         d.mocap_pos[mocap] = (*target.position, 0.0)
-    overrides = {brain.row(node_id): float(v) for node_id, v in config.drive.items()}
+    overrides, settling = _phase_holds(brain, config)
     brain = brain.holding(overrides)
     dt = float(m.opt.timestep)
     settle_steps = int(round(config.settle / dt))
     total = settle_steps + int(round(config.duration / dt))
-    state = loop_py.LoopState(index, brain, [lt.strength for lt in lights], overrides,
+    state = loop_py.LoopState(index, brain, [lt.strength for lt in lights], settling,
                               settle_steps, config.record_every, total, config.impact_force,
                               impact_window_steps(dt))
     paths = list(config.light_paths or ())
     run = loop_py.resolve_backend(backend)
     chunk = max(1, int(round(CHUNK_SECONDS / dt))) if any(p for p in paths) else total
-    placed = config.facing is None
+    switched = config.facing is None and settling == overrides  # nothing to do at settle end
     turn = 0.0
     n = 0
     while n < total and state.fail_code == 0 and state.destroyed_step < 0:
-        if not placed and n >= settle_steps:
-            paths, turn = _face(config.facing, index, m, d, paths)
-            placed = True
+        if not switched and n >= settle_steps:
+            if config.facing is not None:
+                paths, turn = _face(config.facing, index, m, d, paths)
+            state.hold(overrides)
+            switched = True
         for path, mocap in zip(paths, index.light_mocap, strict=False):
             if path:
                 d.mocap_pos[mocap] = light_position(path, n * dt)
-        k = min(chunk, (total if placed else settle_steps) - n)
+        k = min(chunk, (total if switched else settle_steps) - n)
         n += run(state, m, d, n, k)
     return replace(_result(state, n, dt), scene_turn=turn, target_positions=np.array(
         [d.mocap_pos[t][:2] for t in index.target_mocap], np.float64).reshape(-1, 2))
+
+
+def _phase_holds(brain, config: RolloutConfig) -> tuple[dict[int, float], dict[int, float]]:
+    """(row -> value held once measured, row -> value held while settling), over the
+    same rows: those of `drive` and `settle_drive` together."""
+    measured = {brain.row(i): float(v) for i, v in config.drive.items()}
+    if config.settle_drive is None:
+        return measured, measured
+    settling = {brain.row(i): float(v) for i, v in config.settle_drive.items()}
+    rows = list(measured) + [r for r in settling if r not in measured]
+    return ({r: measured.get(r, 0.0) for r in rows},
+            {r: settling.get(r, measured.get(r, 0.0)) for r in rows})
 
 
 def _face(facing: Facing, index: ModelIndex, m, d, paths) -> tuple[list, float]:

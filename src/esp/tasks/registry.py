@@ -32,6 +32,8 @@ class Scenario:
       weights is a ground impact (RolloutResult.impact_step); 0 detects none.
     facing: lay the scene out again from the creature's locomotion heading when
       measurement starts (esp.sim.rollout.Facing; the light tasks set it).
+    settle_drive: brain node id -> value held while settling, over what the caller
+      drives (STRIKE's lead-in walks with one skill before the measured one takes over).
     """
 
     name: str
@@ -42,6 +44,7 @@ class Scenario:
     info: Mapping[str, float] = field(default_factory=dict)
     impact_ratio: float = 0.0
     facing: Facing | None = None
+    settle_drive: Mapping[int, float] | None = None
 
 
 def training_frictions(spread: float, floors: int = 3) -> tuple[float, ...]:

@@ -31,6 +31,15 @@ esp.method.control.measure_gait_peak) is there because gaits differ: seed 1's MO
 LIGHT pressed 1.9 to 2.8 W over 50 ms, seed 2's FORWARD LOCOMOTION 3.9 to 4.5 W, so for
 that creature every step was a 3 W "strike", STRIKE scored 0.98 by walking and ATTACK's
 first impact came within a step of the start, wherever the disc was.
+
+With `lead_in` L > 0 the strike starts from a walk, as it does in ATTACK: floor k of n
+is first walked on for L (1 + k / n) s with the creature's LEAD_SKILL alone (its
+sigma node held at 1, every other skill's at 0, after `settle`), then that skill is off
+and the measured one takes over. The walks end at different phases of the gait and of
+every oscillator, so a blow wound up from standing at one moment of the clock scores
+only where the walk happens to leave it ready (seed 2's one-blow STRIKE came 1 to 1.5
+s after it took over, and in ATTACK, switched on amid a walk, never reached the level).
+A creature without the lead skill stands through the lead-in.
 """
 
 from __future__ import annotations
@@ -43,6 +52,9 @@ from esp.tasks.locomotion import horizontal_travel
 from esp.tasks.registry import Scenario, Task, body_weight, flat_ground, register_task
 from esp.tasks.turning import keep_factor
 
+# The skill a lead-in walks with: the paper syllabus's first, every later skill's gait.
+LEAD_SKILL = "FORWARD LOCOMOTION"
+
 
 @dataclass(frozen=True, kw_only=True)
 class StrikeParams:
@@ -54,7 +66,9 @@ class StrikeParams:
     floors: how many floors with s > 0 (odd, at least 3), spaced in ratio.
     drift_tolerance: t > 0 multiplies the score by 1 / (1 + (drift / t)^2), drift the
     centre of mass's horizontal travel while measured in body lengths: a strike on the
-    spot, not a bounding gait (0: travel is free)."""
+    spot, not a bounding gait (0: travel is free).
+    lead_in: s > 0 walks with LEAD_SKILL before the measured skill takes over, longer
+    on each floor (see above; 0: the strike starts from standing)."""
 
     duration: float = 3.0
     settle: float = 0.5
@@ -63,6 +77,7 @@ class StrikeParams:
     friction_spread: float = 0.0
     floors: int = 3
     drift_tolerance: float = 0.0
+    lead_in: float = 0.0
 
 
 def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
@@ -84,13 +99,20 @@ class Strike(Task):
     twins = ("slack", "statue")
 
     def scenarios(self, params: StrikeParams, rng: np.random.Generator):
-        return flat_ground(params)
+        floors = flat_ground(params)
+        if params.lead_in <= 0:
+            return floors
+        return [with_lead_in(s, params, params.lead_in * (1.0 + k / len(floors)))
+                for k, s in enumerate(floors)]
 
     def adapt(self, params, scenarios, genome, plan):
         gait = getattr(genome, "gait_peak", None)
-        if gait is None:
-            return scenarios
-        return [replace(s, info={**s.info, "gait_peak": float(gait)}) for s in scenarios]
+        if gait is not None:
+            scenarios = [replace(s, info={**s.info, "gait_peak": float(gait)})
+                         for s in scenarios]
+        walk = lead_drive(genome, LEAD_SKILL)
+        return [replace(s, settle_drive=walk) if s.info.get("lead_in") else s
+                for s in scenarios]
 
     def score(self, params: StrikeParams, scenario: Scenario, result, built, twins=None):
         weight = body_weight(built)
@@ -108,6 +130,21 @@ class Strike(Task):
                          "weakest_blow_body_weights": strike,
                          "blows_body_weights": [float(p) for p in peaks],
                          "passive_body_weights": passive, "gait_body_weights": gait}
+
+
+def with_lead_in(scenario: Scenario, params: StrikeParams, seconds: float) -> Scenario:
+    """`scenario` with `seconds` of walking after its settle (lead_in)."""
+    return replace(scenario, name=f"{scenario.name}, walked {seconds:.2f} s",
+                   settle=params.settle + seconds, info={**scenario.info, "lead_in": seconds})
+
+
+def lead_drive(genome, skill: str) -> dict[int, float] | None:
+    """Sigma node id -> value for a walk with `skill` alone (1 for it, 0 for every other
+    learned skill); None if the genome has not learned it."""
+    sigmas = {k.name: k.sigma for k in genome.skills}
+    if skill not in sigmas:
+        return None
+    return {sigma: float(name == skill) for name, sigma in sigmas.items()}
 
 
 def part_peaks(result, settle: float, parts: int) -> np.ndarray:

@@ -47,7 +47,7 @@ class LoopState:
         self.strengths = _f64(strengths)
         self.override_row = _i32(list(overrides))
         self.override_value = _f64(list(overrides.values()))
-        self.overrides = overrides
+        self.overrides = dict(overrides)
         n, g = spec.n_nodes, spec.n_groups
         ns, nm = len(index.segment_bodies), len(index.tendons)
         nr, nl = len(index.receptor_sites), len(index.light_bodies)
@@ -97,6 +97,14 @@ class LoopState:
     fail_value = property(lambda self: float(self.acc[ACC_FAILVALUE]))
     destroyed_step = property(lambda self: int(self.ist[IST_DESTROYED]))
     impact_step = property(lambda self: int(self.ist[IST_IMPACT]))
+
+    def hold(self, values: dict[int, float]) -> None:
+        """New values for the held rows (the same rows: the immediate schedule was made
+        for them); both backends read them from the next step on."""
+        if list(values) != list(self.overrides):
+            raise ValueError("hold() changes the values of the held rows, not which rows")
+        self.overrides = dict(values)
+        self.override_value[:] = list(values.values())
 
     def fail(self, n: int, code: int, index: int = 0, value: float = 0.0) -> None:
         self.ist[IST_FAILSTEP], self.ist[IST_FAILCODE] = n, code
