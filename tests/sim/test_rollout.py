@@ -166,14 +166,18 @@ def test_rollout_through_built_model_uses_plan_rest_lengths():
 def test_settle_drive_holds_other_values_until_measurement_starts(backend):
     ix, spec = _creature()
     scene = Scene(lights=(Light(position=(1.0, 0.0, 0.2)),))
-    # muscle 0 on while settling, off once measured; muscle 1 held (on) only while settling
-    config = RolloutConfig(duration=0.3, settle=0.2, record_every=5, drive={500: 0.0},
-                           settle_drive={500: 1.0, 501: 1.0})
+    # muscle 0 on while settling, off once measured; muscle 1 held only while settling;
+    # muscle 2 held only once measured (free while settling)
+    config = RolloutConfig(duration=0.3, settle=0.2, record_every=5,
+                           drive={500: 0.0, 502: 1.0}, settle_drive={500: 1.0, 501: 1.0})
     result = rollout(ix, spec, scene, config, backend=backend)
     settling, measured = result.times < 0.2 - 1e-9, result.times > 0.2 + 1e-9
     assert settling.any() and measured.any()
     assert np.all(result.controls[settling][:, :2] == 1.0)
-    assert np.all(result.controls[measured][:, :2] == 0.0)
+    assert np.all(result.controls[measured][:, 0] == 0.0)
+    assert not np.all(result.controls[measured][:, 1] == 1.0)  # released to the brain
+    assert np.all(result.controls[measured][:, 2] == 1.0)
+    assert not np.all(result.controls[settling][:, 2] == 1.0)  # the brain drove it
     # without settle_drive the drive holds from the first step
     plain = rollout(ix, spec, scene, dataclasses.replace(config, settle_drive=None),
                     backend=backend)

@@ -280,6 +280,12 @@ def test_a_lead_in_walks_with_forward_locomotion_alone_then_strikes():
     # it walked: the centre of mass moved further than standing through the settle does
     start = int(np.flatnonzero(result.times >= 0.5)[0])
     assert np.hypot(*(result.com[~striking][-1, :2] - result.com[start, :2])) > 0.05
+    # its slack twin walks the same way, then goes limp
+    from esp.tasks.twins import slack_twin
+
+    twin = slack_twin(creature, request, scenarios[0], built, brain, run_scenario)
+    assert np.array_equal(twin.com[walking], result.com[walking])
+    assert np.all(twin.controls[striking] == 0.0) and twin.controls[walking].any()
     # held-out walks fall between and beyond the trained ones
     held = heldout_scenarios("strike", parsed, 1)
     assert [round(s.settle - 0.5, 3) for s in held] == [0.675, 0.825, 0.975, 1.125]

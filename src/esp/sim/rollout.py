@@ -36,6 +36,7 @@ import numpy as np
 
 from esp.body.physics import DEFAULT_PHYSICS, PhysicsSettings
 from esp.brain.compile import BrainSpec
+from esp.brain.nodes import NODE_TYPES
 from esp.sim.native import pyloop as loop_py
 from esp.sim.world import Scene
 
@@ -163,7 +164,8 @@ class RolloutConfig:
     ground impact (`impact_step`); 0 records none. facing: lay the scene out again when
     measurement starts (Facing); None keeps it where it is. settle_drive: node id ->
     value held while settling in place of `drive` (None: `drive` throughout); a node
-    held in one phase only keeps its `drive` value while settling, or 0 once measured."""
+    it leaves out runs free while settling. A sigma or gate node held in one phase only
+    is held at 0 in the other (one immediate schedule serves both)."""
 
     duration: float
     settle: float = 0.5
@@ -270,7 +272,7 @@ def rollout(
     for target, mocap in zip(targets, index.target_mocap, strict=True):
         d.mocap_pos[mocap] = (*target.position, 0.0)
     overrides, settling = _phase_holds(brain, config)
-    brain = brain.holding(overrides)
+    brain = brain.holding(overrides)  # the same immediate rows as `settling`
     dt = float(m.opt.timestep)
     settle_steps = int(round(config.settle / dt))
     total = settle_steps + int(round(config.duration / dt))
@@ -299,15 +301,19 @@ def rollout(
 
 
 def _phase_holds(brain, config: RolloutConfig) -> tuple[dict[int, float], dict[int, float]]:
-    """(row -> value held once measured, row -> value held while settling), over the
-    same rows: those of `drive` and `settle_drive` together."""
+    """(row -> value held once measured, row -> value held while settling). A sigma
+    or gate row held in one phase only is held at 0 in the other, so one immediate
+    schedule serves both."""
     measured = {brain.row(i): float(v) for i, v in config.drive.items()}
     if config.settle_drive is None:
         return measured, measured
     settling = {brain.row(i): float(v) for i, v in config.settle_drive.items()}
-    rows = list(measured) + [r for r in settling if r not in measured]
-    return ({r: measured.get(r, 0.0) for r in rows},
-            {r: settling.get(r, measured.get(r, 0.0)) for r in rows})
+    immediate = {t.code for t in NODE_TYPES.values() if t.immediate}
+    for held, other in ((measured, settling), (settling, measured)):
+        for r in other:
+            if r not in held and int(brain.types[r]) in immediate:
+                held[r] = 0.0
+    return measured, settling
 
 
 def _face(facing: Facing, index: ModelIndex, m, d, paths) -> tuple[list, float]:

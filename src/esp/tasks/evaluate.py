@@ -105,8 +105,7 @@ def run_scenario(built, brain, scenario, *, record_every: int = 10, drive=None,
         light_paths=scenario.light_paths or None,
         impact_force=scenario.impact_ratio * weight,
         facing=scenario.facing,
-        settle_drive=None if scenario.settle_drive is None
-        else {**dict(drive or {}), **scenario.settle_drive},
+        settle_drive=scenario.settle_drive,
     )
     return rollout(built, brain, scenario.scene, config, backend=backend)
 

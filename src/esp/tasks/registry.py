@@ -32,8 +32,9 @@ class Scenario:
       weights is a ground impact (RolloutResult.impact_step); 0 detects none.
     facing: lay the scene out again from the creature's locomotion heading when
       measurement starts (esp.sim.rollout.Facing; the light tasks set it).
-    settle_drive: brain node id -> value held while settling, over what the caller
-      drives (STRIKE's lead-in walks with one skill before the measured one takes over).
+    settle_drive: brain node id -> value held while settling in place of what the
+      caller drives, which runs free until measurement starts (STRIKE's lead-in: a walk
+      with one skill, twins included, before the measured skill or the twin's hold).
     """
 
     name: str

@@ -39,6 +39,9 @@ and the measured one takes over. The walks end at different phases of the gait a
 every oscillator, so a blow wound up from standing at one moment of the clock scores
 only where the walk happens to leave it ready (seed 2's one-blow STRIKE came 1 to 1.5
 s after it took over, and in ATTACK, switched on amid a walk, never reached the level).
+The twins walk the same way and go slack or still when measurement starts, so what a
+body does by falling out of its walk is no strike (without that, seed 2's STRIKE
+stage scored 0.525 with a creature that only stopped walking: 1.06 W from standing).
 A creature without the lead skill stands through the lead-in.
 """
 

@@ -99,12 +99,13 @@ class LoopState:
     impact_step = property(lambda self: int(self.ist[IST_IMPACT]))
 
     def hold(self, values: dict[int, float]) -> None:
-        """New values for the held rows (the same rows: the immediate schedule was made
-        for them); both backends read them from the next step on."""
-        if list(values) != list(self.overrides):
-            raise ValueError("hold() changes the values of the held rows, not which rows")
+        """Hold `values` (row -> value) from the next step on, in place of the rows held
+        so far; both backends read them. The immediate schedule was made for the rows
+        `spec` holds, so only rows of other node types may start or stop being held."""
         self.overrides = dict(values)
-        self.override_value[:] = list(values.values())
+        self.override_row = _i32(list(values))
+        self.override_value = _f64(list(values.values()))
+        self.struct = None  # rebuilt with the new arrays on the next native call
 
     def fail(self, n: int, code: int, index: int = 0, value: float = 0.0) -> None:
         self.ist[IST_FAILSTEP], self.ist[IST_FAILCODE] = n, code
