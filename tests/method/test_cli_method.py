@@ -124,7 +124,8 @@ task = "right_turn"
 """
 
 
-def test_a_start_creature_that_knows_the_first_skills_skips_their_stages(finished, tmp_path):
+def test_a_start_creature_that_knows_the_first_skills_skips_their_stages(finished, tmp_path,
+                                                                        capsys):
     syllabus = tmp_path / "four.toml"
     syllabus.write_text(THREE.format(second="LEFT TURN", third="RIGHT TURN") + """
 [[skill]]
@@ -152,6 +153,23 @@ uses = ["LEFT TURN", "RIGHT TURN"]
     assert [len(s["attempts"]) for s in stages] == [0, 0, 0, 1]
     text = (zoo / "README.md").read_text()
     assert "| 0 (start) | - |" in text and "came with the run's start creature" in text
+    # With the start creature's own run collected, those stages are that run's.
+    earlier = tmp_path / "zoo-earlier"
+    assert main(["collect", str(finished), "--out", str(earlier)]) == 0
+    both = tmp_path / "zoo-both"
+    assert main(["collect", str(out), "--out", str(both), "--earlier", str(earlier)]) == 0
+    stages = json.loads((both / "assess.json").read_text())["stages"]
+    first = json.loads((earlier / "assess.json").read_text())["stages"]
+    assert all(s["attempts"] for s in stages)
+    assert [s["attempts"] for s in stages[:3]] == [s["attempts"] for s in first]
+    for name in ("01-forward-locomotion.json", "02-left-turn.json", "03-right-turn.json"):
+        assert (both / name).read_text() == (earlier / name).read_text()
+    assert "came with the run's start creature" not in (both / "README.md").read_text()
+    # A folder the start creature did not come from is refused, and nothing is written.
+    (earlier / "03-right-turn.json").write_text((earlier / "02-left-turn.json").read_text())
+    refused = tmp_path / "zoo-refused"
+    assert main(["collect", str(out), "--out", str(refused), "--earlier", str(earlier)]) == 2
+    assert "start creature" in capsys.readouterr().err and not refused.exists()
 
 
 @pytest.mark.parametrize("second, third, says", [

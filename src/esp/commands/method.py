@@ -96,6 +96,9 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    "folder `esp collect` wrote)")
     p.add_argument("--out", type=Path, help="folder to write")
     p.add_argument("--seed", type=int, default=1, help="assessment seed (angle jitter)")
+    p.add_argument("--earlier", type=Path, metavar="DIR", help="the folder `esp collect` "
+                   "wrote for the run the start creature came from: the stages it came "
+                   "with are taken from there")
     p.add_argument("--rescore", action="store_true", help="score and assess a collected "
                    "folder's creatures again with today's tasks, in place")
     handlers["collect"] = cmd_collect
@@ -351,7 +354,7 @@ def cmd_collect(args: argparse.Namespace) -> int:
         return 0
     if args.out is None:
         raise InputError("<argument>", "out", "give the folder to write (--out DIR)")
-    report = collect(args.run, args.out, seed=args.seed)
+    report = collect(args.run, args.out, seed=args.seed, earlier=args.earlier)
     print(f"{len(report['stages'])} stage champions, final.json, assess.json and README.md "
           f"written to {args.out}")
     return 0

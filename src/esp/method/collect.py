@@ -8,10 +8,13 @@
                         creature's every skill
     DIR/README.md       the run, its wall time, a per-stage table and the assessment
 A skill the run's start creature already had (`esp evolve --start`) has no attempts; its
-champion is the start creature. Small files only: no database, no traces. A champion's
-own skill and the same skill in the final creature behave identically (later skills
-are silent with their sigma nodes at 0), so the per-stage rows and the final table
-agree; both are written so each file carries its own figures.
+champion is the start creature, unless `--earlier DIR` names the folder `esp collect`
+wrote for the run that creature came from: then those stages are that run's, champion,
+attempts and all (the start creature must be one of DIR's files, so the lineage holds).
+Small files only: no database, no traces. A champion's own skill and the same skill in
+the final creature behave identically (later skills are silent with their sigma nodes
+at 0), so the per-stage rows and the final table agree; both are written so each file
+carries its own figures.
 """
 
 from __future__ import annotations
@@ -98,12 +101,46 @@ def finished_plan(folder: Path):
     return plan
 
 
-def collect(folder: Path, out: Path, seed: int = 1) -> dict:
+def earlier_stages(records: list[dict], plan, earlier: Path) -> list[dict]:
+    """`records` with the stages the start creature came with taken from `earlier`, a
+    folder `collect` wrote for the run the start creature came from (InputError naming
+    the file and field when it is not that, or lacks one of them)."""
+    from esp.genome.codec import genome_to_dict, load_genome
+
+    path = earlier / "assess.json"
+    try:
+        stages = {s["skill"]: s for s in json.loads(path.read_text())["stages"]}
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise InputError(str(path), "stages", f"not a collected run's report: {err}") from err
+    start = genome_to_dict(genome_from_dict(dict(plan.start), "the start creature"))
+    out, lineage = [], False
+    for rec in records:
+        if rec["attempts"] or rec["chosen"] != "start creature":
+            out.append(rec)
+            continue
+        stage = stages.get(rec["skill"])
+        if stage is None or stage.get("task") != rec["task"]:
+            raise InputError(str(path), "stages", f"no stage {rec['skill']!r} with task "
+                             f"{rec['task']!r}: not the run the start creature came from")
+        genome = load_genome(earlier / stage["file"])
+        lineage = lineage or genome_to_dict(genome) == start
+        out.append({k: v for k, v in stage.items() if k not in ("file", "assessment")}
+                   | {"chosen": f"{stage['chosen']} ({earlier})",
+                      "genome": genome_to_dict(genome)})
+    if not lineage:
+        raise InputError(str(earlier), "files", "none of its stage champions is this "
+                         "run's start creature: not the run it came from")
+    return out
+
+
+def collect(folder: Path, out: Path, seed: int = 1, earlier: Path | None = None) -> dict:
     """Write the zoo entry of a finished syllabus run (module docstring); returns the
     report written to assess.json."""
     plan = finished_plan(folder)
     with RunStore.open(folder, write=False) as store:
         records = stage_records(store, plan)
+    if earlier is not None:
+        records = earlier_stages(records, plan, earlier)
     known = {r["skill"]: (r["task"], r["params"]) for r in records}
     out.mkdir(parents=True, exist_ok=True)
     stages = []
@@ -119,6 +156,8 @@ def collect(folder: Path, out: Path, seed: int = 1) -> dict:
     report = {"run": str(folder), "seed": seed, "plan": {
         "syllabus": plan.syllabus.name, "overrides": dict(plan.overrides)},
         "stages": stages, "final": assess(final, known, seed=seed)}
+    if earlier is not None:
+        report["earlier"] = str(earlier)
     (out / "assess.json").write_text(json.dumps(report, indent=1, allow_nan=False))
     (out / "README.md").write_text(readme(report))
     return report
@@ -168,6 +207,9 @@ def readme(report: dict) -> str:
         lines.append(f"| {n} [{s['file']}]({s['file']}) | {s['skill']} | "
                      f"{len(s['attempts'])} ({runs}) | {best} | {s['fitness']:.3f} | "
                      f"{target} | {a['successes']}/{a['trials']} | {a['mean_score']:.3f} |")
+    if report.get("earlier"):
+        lines += ["", f"The stages the run's start creature came with are those of the run "
+                  f"collected in {report['earlier']} (`esp collect --earlier`)."]
     if any(not s["attempts"] for s in report["stages"]):
         lines += ["", "Stages with 0 attempts came with the run's start creature (`esp evolve "
                   "--start`): it had learned them before this run, and their file is it."]
