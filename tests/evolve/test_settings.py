@@ -53,6 +53,7 @@ def test_round_trip_through_dict_is_exact():
     ("selection = 'tournament'", "selection", "must be one of"),
     ("crossover_rate = 1.5", "crossover_rate", "[0, 1]"),
     ("fresh_networks = -0.1", "fresh_networks", "[0, 1]"),
+    ("fresh_networks = 0.6\nswitch_networks = 0.6", "switch_networks", "1 - fresh_networks"),
     ("target_fitness = nan", "target_fitness", "finite"),
     ("[mutation]\nadd_nod = 0.1", "mutation.add_nod", "unknown mutation rate"),
     ("[mutation]\nadd_node = 2.0", "mutation.add_node", "probability"),

@@ -23,13 +23,14 @@ from esp.genome.crossover import crossover, graft
 from esp.genome.limits import MorphologyLimits
 from esp.genome.mutate import MutationRates, Permissions, mutate
 from esp.genome.random import random_genome, random_skill_network
+from esp.genome.switch import random_switch_network
 
 # The `purpose` entry of every SeedSequence, so streams never overlap.
 PURPOSE_INIT = 0
 PURPOSE_BREED = 1
 PURPOSE_EVAL = 2
 
-ORIGINS = ("random", "seed", "fresh", "elite", "mutation", "crossover", "graft")
+ORIGINS = ("random", "seed", "fresh", "switch", "elite", "mutation", "crossover", "graft")
 
 
 def rng_for(seed: int, generation: int, index: int, purpose: int) -> np.random.Generator:
@@ -77,6 +78,18 @@ class Variation:
         return _plain(genome_to_dict(random_skill_network(rng, _decode(genome),
                                                           limits=self.limits)))
 
+    @property
+    def can_switch(self) -> bool:
+        """Whether the stage uses exactly two skills, for a switch to choose between."""
+        return len(self.permissions.uses) == 2
+
+    def switch(self, genome: dict, rng: np.random.Generator) -> dict:
+        """The genome with a random switch between the two skills the stage uses."""
+        g = random_switch_network(rng, _decode(genome), tuple(self.permissions.uses),
+                                  limits=self.limits,
+                                  new_eyes=self.permissions.photoreceptors)
+        return _plain(genome_to_dict(g))
+
     def mutate(self, genome: dict, rng: np.random.Generator) -> dict:
         g = mutate(_decode(genome), rng, rates=self.rates, permissions=self.permissions,
                    limits=self.limits)
@@ -123,10 +136,14 @@ def initial_population(settings: EvolutionSettings, variation: Variation,
     creatures cannot move at all, so a wider first draw gives selection more to start
     from), or the given seed genomes followed by mutants of them (seed i % len(seeds))
     up to the population size, the last `fresh_networks` of those instead the seed with
-    a random network of new nodes (Variation.fresh)."""
+    a random network of new nodes (Variation.fresh), the `switch_networks` before them
+    the seed with a random switch between its two used skills (Variation.switch; mutants
+    in a stage that does not use two)."""
     out: list[Individual] = []
     size = settings.population if seeds else settings.population * settings.initial_factor
-    fresh_from = size - round(settings.fresh_networks * (size - len(seeds or ())))
+    grown = size - len(seeds or ())
+    fresh_from = size - round(settings.fresh_networks * grown)
+    switch_from = fresh_from - round(settings.switch_networks * grown)
     for index in range(size):
         rng = rng_for(settings.seed, 0, index, PURPOSE_INIT)
         if not seeds:
@@ -138,6 +155,10 @@ def initial_population(settings: EvolutionSettings, variation: Variation,
             k = index % len(seeds)
             out.append(Individual(genome=variation.fresh(_plain(seeds[k]), rng),
                                   origin="fresh", parents=(k,)))
+        elif index >= switch_from and variation.can_switch:
+            k = index % len(seeds)
+            out.append(Individual(genome=variation.switch(_plain(seeds[k]), rng),
+                                  origin="switch", parents=(k,)))
         else:
             k = index % len(seeds)
             out.append(Individual(genome=variation.mutate(_plain(seeds[k]), rng),

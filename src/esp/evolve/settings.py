@@ -59,6 +59,10 @@ class EvolutionSettings:
         0.0, "of a generation 0 grown from seed genomes (a later ESP stage), the fraction "
         "that is a seed given a random network of new nodes driving every muscle "
         "(esp.genome.random.random_skill_network) instead of a mutant of it", cli=True)
+    switch_networks: float = _opt(
+        0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills, "
+        "the fraction that is a seed given a random switch between them (an eye, a "
+        "threshold, maybe a latch; esp.genome.switch) instead of a mutant of it", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     survivors: float = _opt(
         0.25, "fraction of each generation, best first, that may become parents", cli=True)
@@ -258,6 +262,8 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("initial_factor", f"must be in [1, 100], got {s.initial_factor}")
     if not 0.0 <= s.fresh_networks <= 1.0:
         bad("fresh_networks", f"must be in [0, 1], got {s.fresh_networks}")
+    if not 0.0 <= s.switch_networks <= 1.0 - s.fresh_networks:
+        bad("switch_networks", f"must be in [0, 1 - fresh_networks], got {s.switch_networks}")
     if not 0.0 < s.survivors <= 1.0:
         bad("survivors", f"must be in (0, 1], got {s.survivors}")
     for name in ("crossover_rate", "graft_rate"):

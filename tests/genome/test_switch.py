@@ -1,0 +1,91 @@
+"""Random switch networks (esp.genome.switch): wiring, behaviour and generation 0."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from esp.brain.compile import compile_brain
+from esp.brain.reference import ReferenceBrain
+from esp.evolve.population import Variation, initial_population
+from esp.evolve.settings import EvolutionSettings
+from esp.genome.codec import genome_to_dict, load_genome, validate
+from esp.genome.mutate import Permissions
+from esp.genome.switch import random_switch_network
+from esp.genome.sync import phenotype_refs
+
+CREATURE = load_genome(Path(__file__).parents[2] / "zoo" / "paper-s3" / "09-retreat.json")
+PAIR = ("ATTACK", "RETREAT")
+
+
+def _sigma(genome, name):
+    return next(k.sigma for k in genome.skills if k.name == name)
+
+
+def _run(genome, readings):
+    """Outputs of the two skills' sigma nodes after each brain step, every eye reading
+    the given value at that step."""
+    muscles, receptors = phenotype_refs(genome)
+    spec = compile_brain(genome, muscles, receptors)
+    brain = ReferenceBrain(spec, 0.005)
+    rows = [spec.row(_sigma(genome, name)) for name in PAIR]
+    out = []
+    for step, value in enumerate(readings):
+        new = brain.step(step, [0.5] * len(muscles), [value] * len(receptors))
+        out.append(tuple(new[r] for r in rows))
+    return out
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_a_switch_feeds_one_used_skill_and_its_complement_the_other(seed):
+    switched = random_switch_network(np.random.default_rng(seed), CREATURE, PAIR)
+    validate(switched)
+    assert switched.skills == CREATURE.skills and switched.muscles == CREATURE.muscles
+    old = {n.id: n for n in CREATURE.brain}
+    new = {n.id: n for n in switched.brain if n.id not in old}
+    changed = [n for n in switched.brain if n.id in old and n != old[n.id]]
+    # only the two sigma nodes change, each by one more input from the new nodes
+    assert sorted(n.id for n in changed) == sorted(_sigma(CREATURE, s) for s in PAIR)
+    for n in changed:
+        assert n.inputs[:-1] == old[n.id].inputs and n.inputs[-1] in new
+    types = sorted(n.type for n in new.values())
+    assert types in (["complement", "threshold"], ["complement", "sum", "threshold"],
+                     ["complement", "photoreceptor", "threshold"],
+                     ["complement", "photoreceptor", "sum", "threshold"])
+    assert random_switch_network(np.random.default_rng(seed), CREATURE, PAIR) == switched
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_eye_chooses_the_skill_and_a_latch_holds_the_choice(seed):
+    switched = random_switch_network(np.random.default_rng(seed), CREATURE, PAIR)
+    latched = any(n.type == "sum" and n.id in n.inputs for n in switched.brain)
+    dark, bright = 0.0, 1.0  # under and over any level the switch draws
+    # each node but the sigma nodes takes one brain step: a few steps per phase
+    out = _run(switched, [dark] * 6 + [bright] * 6 + [dark] * 6)
+    before, during, after = out[5], out[11], out[17]
+    assert sorted(before) == [0.0, 1.0]  # one skill runs, pandemonium silences the other
+    assert during == before[::-1]  # seeing the light hands over to the other skill
+    assert after == (during if latched else before)
+    assert {True, False} == {
+        any(n.type == "sum" and n.id in n.inputs
+            for n in random_switch_network(np.random.default_rng(s), CREATURE, PAIR).brain)
+        for s in range(6)}
+
+
+def test_a_creature_without_both_skills_is_left_as_it_is():
+    assert random_switch_network(np.random.default_rng(0), CREATURE,
+                                 ("ATTACK", "FIGHT OR FLIGHT")) == CREATURE
+
+
+def test_switch_networks_give_part_of_generation_zero_a_switch_on_the_seed():
+    seed = genome_to_dict(CREATURE)
+    settings = EvolutionSettings(population=11, fresh_networks=0.2, switch_networks=0.3)
+    variation = Variation(permissions=Permissions(body=False, muscles=False, uses=PAIR))
+    origins = [i.origin for i in initial_population(settings, variation, [seed])]
+    assert origins == ["seed"] + ["mutation"] * 5 + ["switch"] * 3 + ["fresh"] * 2
+    # a stage that does not use exactly two skills gets mutants instead
+    other = Variation(permissions=Permissions(body=False, muscles=False, uses=("ATTACK",)))
+    origins = [i.origin for i in initial_population(settings, other, [seed])]
+    assert origins == ["seed"] + ["mutation"] * 8 + ["fresh"] * 2
