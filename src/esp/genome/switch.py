@@ -39,10 +39,12 @@ def random_switch_network(rng: np.random.Generator, genome: Genome, skills: tupl
     node, its complement into the other's. The creature unchanged if it has no eye to
     use or no room for the nodes."""
     sigma = {k.name: k.sigma for k in genome.skills}
-    if not all(name in sigma for name in skills):
+    # room for an eye node, a threshold, a latch and a complement
+    if not all(name in sigma for name in skills) or \
+            len(genome.brain) + 4 > limits.max_brain_nodes:
         return genome
     genome, eye = _an_eye(rng, genome, limits, new_eyes)
-    if eye is None or len(genome.brain) + 3 > limits.max_brain_nodes:
+    if eye is None:
         return genome
     nid = genome.next_id()
     level = float(rng.uniform(*LEVEL_RANGE))
