@@ -289,7 +289,7 @@ def test_a_lead_in_walks_with_forward_locomotion_alone_then_strikes():
     # held-out walks fall between and beyond the trained ones
     held = heldout_scenarios("strike", parsed, 1)
     assert [round(s.settle - 0.5, 3) for s in held] == [0.675, 0.825, 0.975, 1.125]
-    # a creature without FORWARD LOCOMOTION stands through the lead-in
+    # a creature without FORWARD LOCOMOTION has no walk: its caller's drive holds throughout
     stand = task.adapt(parsed, scenarios, creatures.paddler(), None)
     assert all(s.settle_drive is None for s in stand)
     assert evaluate_genome(creatures.paddler(), request).failure is None

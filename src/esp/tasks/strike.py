@@ -42,7 +42,8 @@ s after it took over, and in ATTACK, switched on amid a walk, never reached the 
 The twins walk the same way and go slack or still when measurement starts, so what a
 body does by falling out of its walk is no strike (without that, seed 2's STRIKE
 stage scored 0.525 with a creature that only stopped walking: 1.06 W from standing).
-A creature without the lead skill stands through the lead-in.
+A creature without the lead skill has no walk to start from: its measured skill runs
+from the start, as without a lead-in, and is measured from the lead-in's end.
 """
 
 from __future__ import annotations
