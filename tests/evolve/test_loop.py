@@ -1,7 +1,9 @@
 """The generational loop with the real forward task: elitism, shaping, early stop, seed
 genomes, identical results on every executor, and resume equal to an uninterrupted run."""
 
+import json
 import sqlite3
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -195,3 +197,40 @@ def test_no_offspring_grows_a_body_where_the_stage_forbids_body_changes():
         grown = genome_from_dict(free.cross(a, b, rng, "graft"))
         grew += len(grown.segments) > len(body[0])
     assert grew > 0  # grafting does grow bodies where it is allowed
+
+
+SEEKER = json.loads((Path(__file__).parents[2] / "zoo" / "light_seeker.json").read_text())
+VARIED = EvolutionSettings(task="turn_to_light", population=4, generations=3, elite=1,
+                           seed=2, task_params={"duration": 1.0, "settle": 0.2},
+                           vary_angle=30.0, vary_distance=0.3)
+
+
+def test_under_variation_each_generation_meets_new_scenes_and_elites_are_re_evaluated(
+        tmp_path):
+    run_into(tmp_path / "serial", SerialExecutor(), VARIED, seeds=[SEEKER])
+    with RunStore.open(tmp_path / "serial", write=False) as store:
+        for g in (1, 2):
+            elite = store.individuals(1, g)[0]
+            parent = store.individuals(1, g - 1)[elite.parents[0]]
+            assert elite.origin == "elite" and elite.evaluated
+            # the same genome on this generation's scenes scores otherwise
+            assert elite.genome == parent.genome and elite.fitness != parent.fitness
+    with ProcessExecutor(2) as two:
+        run_into(tmp_path / "two", two, VARIED, seeds=[SEEKER])
+    assert results(tmp_path / "two") == results(tmp_path / "serial")
+
+
+def test_a_stage_recorded_before_a_setting_existed_continues_with_its_default(tmp_path):
+    run_into(tmp_path / "run", SerialExecutor(), stop_after=1)
+    db = sqlite3.connect(tmp_path / "run" / "run.db")
+    with db:
+        (raw,) = db.execute("SELECT settings FROM stages WHERE id = 1").fetchone()
+        old = {k: v for k, v in json.loads(raw).items() if k not in ("vary_angle", "vary_distance")}
+        db.execute("UPDATE stages SET settings = ? WHERE id = 1", (json.dumps(old),))
+    db.close()
+    with RunStore.open(tmp_path / "run", write=True) as store:
+        evolve(SETTINGS, executor=SerialExecutor(), store=store)
+        assert store.last_generation(1) == 2
+        with pytest.raises(RunError, match="vary_angle"):
+            evolve(EvolutionSettings(**{**SETTINGS.__dict__, "vary_angle": 10.0}),
+                   executor=SerialExecutor(), store=store)

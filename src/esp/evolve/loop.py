@@ -26,6 +26,7 @@ from esp.evolve.population import (
     Variation,
     diversity,
     eval_seed,
+    generation_seed,
     initial_population,
     next_generation,
 )
@@ -108,10 +109,14 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
         else:
             candidates = next_generation(population, settings, variation, generation)
         params = settings.params_at(generation)
-        # An elite keeps its fitness only if the fitness it has means the same thing.
-        same = prev_params is not None and _key(prev_params) == _key(params)
+        varied = any(settings.variation)
+        # An elite keeps its fitness only if the fitness it has means the same thing:
+        # the same parameters and, under variation, never (its scenes were other ones).
+        same = not varied and prev_params is not None and _key(prev_params) == _key(params)
         todo = [i for i, c in enumerate(candidates) if not (c.origin == "elite" and same)]
-        request = EvalRequest(task=settings.task, params=params, seed=request_seed)
+        request = EvalRequest(task=settings.task, params=params,
+                              seed=generation_seed(settings.seed, generation) if varied
+                              else request_seed, variation=settings.variation)
         eval_began = time.perf_counter()
         results = executor.map(partial(_call, evaluate_fn),
                                [(candidates[i].genome, request) for i in todo])
@@ -154,10 +159,14 @@ def _check_same_settings(store: RunStore, stage: str, settings: EvolutionSetting
     # Continuing a stage with other settings would silently mix two different runs.
     recorded = next(s["settings"] for s in store.stages() if s["name"] == stage)
     now = settings_to_dict(settings)
+    # A setting added since the stage began is missing from its record; the stage ran
+    # with what is now that setting's default.
+    defaults = settings_to_dict(EvolutionSettings())
     for name in sorted(set(recorded) | set(now)):
-        if name not in RUNTIME_ONLY and recorded.get(name) != now.get(name):
+        was = recorded.get(name, defaults.get(name))
+        if name not in RUNTIME_ONLY and was != now.get(name):
             raise RunError(f"{store.folder}: stage '{stage}' was started with {name} = "
-                           f"{recorded.get(name)!r}, not {now.get(name)!r}")
+                           f"{was!r}, not {now.get(name)!r}")
 
 
 def _reached(settings: EvolutionSettings, history: Sequence[GenerationRow]) -> bool:

@@ -44,6 +44,12 @@ def eval_seed(seed: int) -> int:
     return int(np.random.SeedSequence([seed, PURPOSE_EVAL]).generate_state(1)[0])
 
 
+def generation_seed(seed: int, generation: int) -> int:
+    """Seed of one generation's scenarios under scenario variation (esp.tasks.variation):
+    every individual of the generation meets the same scenes, the next generation others."""
+    return int(np.random.SeedSequence([seed, generation, PURPOSE_EVAL]).generate_state(1)[0])
+
+
 @dataclass(frozen=True, kw_only=True)
 class Individual:
     """One member of a generation.

@@ -63,6 +63,13 @@ class EvolutionSettings:
         0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills, "
         "the fraction that is a seed given a random switch between them (an eye, a "
         "threshold, maybe a latch; esp.genome.switch) instead of a mutant of it", cli=True)
+    vary_angle: float = _opt(
+        0.0, "degrees: every generation turns each training scene's lights and targets "
+        "about the creature's start by its own angle drawn from [-this, +this], the same "
+        "for every individual of the generation (esp.tasks.variation)", cli=True)
+    vary_distance: float = _opt(
+        0.0, "every generation carries each training scene's lights and targets out or in "
+        "by its own factor drawn from [1 - this, 1 + this] (esp.tasks.variation)", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     survivors: float = _opt(
         0.25, "fraction of each generation, best first, that may become parents", cli=True)
@@ -88,6 +95,11 @@ class EvolutionSettings:
             if stage.from_generation <= generation:
                 params.update(stage.params)
         return params
+
+    @property
+    def variation(self) -> tuple[float, float]:
+        """(vary_angle, vary_distance): what EvalRequest.variation takes."""
+        return (self.vary_angle, self.vary_distance)
 
 
 def option_fields() -> list:
@@ -264,6 +276,10 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("fresh_networks", f"must be in [0, 1], got {s.fresh_networks}")
     if not 0.0 <= s.switch_networks <= 1.0 - s.fresh_networks:
         bad("switch_networks", f"must be in [0, 1 - fresh_networks], got {s.switch_networks}")
+    if not 0.0 <= s.vary_angle <= 180.0:
+        bad("vary_angle", f"must be in [0, 180] degrees, got {s.vary_angle}")
+    if not 0.0 <= s.vary_distance < 1.0:
+        bad("vary_distance", f"must be in [0, 1), got {s.vary_distance}")
     if not 0.0 < s.survivors <= 1.0:
         bad("survivors", f"must be in (0, 1], got {s.survivors}")
     for name in ("crossover_rate", "graft_rate"):

@@ -20,6 +20,7 @@ from esp.errors import EspError
 from esp.genome.codec import genome_from_dict
 from esp.genome.expand import DEFAULT_MAX_SEGMENTS
 from esp.tasks.twins import run_twins
+from esp.tasks.variation import vary_scenarios
 
 # Per built model, the same body built for other scene layouts (FIGHT OR FLIGHT's disc and
 # stack scenes, ATTACK's dark scene); dropped with the model.
@@ -29,12 +30,15 @@ _LAYOUTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 @dataclass(frozen=True, kw_only=True)
 class EvalRequest:
     """What to evaluate a genome on: a registered task, its parameters, and the seed its
-    scenarios draw from (same request, same result)."""
+    scenarios draw from (same request, same result). variation: (degrees, distance
+    ratio) by which the task's own scenes are turned and scaled, drawn from the seed
+    (esp.tasks.variation; (0, 0) leaves them as the task made them)."""
 
     task: str
     params: Mapping[str, Any] = field(default_factory=dict)
     seed: int = 0
     max_segments: int = DEFAULT_MAX_SEGMENTS
+    variation: tuple[float, float] = (0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -62,6 +66,9 @@ def prepare(genome, request: EvalRequest, scenarios=None):
     rng = np.random.default_rng(np.random.SeedSequence([request.seed, 0x5CE2]))
     if scenarios is None:
         scenarios = task.scenarios(params, rng)
+        if any(request.variation):
+            varied = np.random.default_rng(np.random.SeedSequence([request.seed, 0x7A21]))
+            scenarios = vary_scenarios(scenarios, varied, *request.variation)
     plan = express(genome, request.max_segments)
     scenarios = list(task.adapt(params, list(scenarios), genome, plan))
     built = build_model(plan, scenarios[0].scene)

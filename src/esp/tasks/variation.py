@@ -1,0 +1,65 @@
+"""Scenario variation: a new version of a task's training scenes every generation.
+
+A task trains on a few fixed scenes (MOVE TO LIGHT's five lights, ATTACK's four discs),
+and a creature evolved against exactly those can fit them and nothing else: seed 1's
+FIGHT OR FLIGHT reached its target on its four training directions and passed none of
+the eight held-out ones (docs/results.md). With variation on
+(EvolutionSettings.vary_angle, vary_distance), every training scene's lights, light
+paths and targets are turned about the creature's start by an angle drawn from
+[-angle, +angle] degrees and carried out or in by a factor from [1 - distance,
+1 + distance], one draw per scene and generation, the same for every individual of that
+generation (the loop gives each generation its own request seed), so individuals still
+compete on equal scenes while no scene stays the same long enough to be learnt by heart.
+Scenes that share a direction (FIGHT OR FLIGHT's disc and stack at one angle) share a
+draw, so the pair stays a pair. Scenes without lights or targets (the body skills, the
+dark scene) are left as they are. Held-out scenarios are never varied.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from esp.tasks.registry import Scenario
+
+
+def vary_scenarios(scenarios: Sequence[Scenario], rng: np.random.Generator,
+                   angle_deg: float, distance: float) -> list[Scenario]:
+    """Each scenario turned and scaled by its direction's draw (module docstring); its
+    info gains `varied_angle` (degrees) and `varied_scale`."""
+    draws: dict[tuple, tuple[float, float]] = {}
+    out = []
+    for index, sc in enumerate(scenarios):
+        if not sc.scene.lights and not sc.scene.targets:
+            out.append(sc)
+            continue
+        # a direction's scenes (a disc and a stack) pair up; a moving light is its own
+        key = (sc.info["angle"], sc.info.get("distance"), sc.info.get("moving")) \
+            if "angle" in sc.info else (index,)
+        if key not in draws:
+            u = rng.random(2)
+            draws[key] = (angle_deg * (2.0 * u[0] - 1.0), 1.0 + distance * (2.0 * u[1] - 1.0))
+        turn, scale = draws[key]
+        out.append(_moved(sc, math.radians(turn), scale, turn))
+    return out
+
+
+def _moved(sc: Scenario, turn: float, scale: float, turn_deg: float) -> Scenario:
+    c, s = math.cos(turn), math.sin(turn)
+
+    def at(p):
+        x, y = scale * p[0], scale * p[1]
+        return (c * x - s * y, s * x + c * y, *p[2:])
+
+    scene = dataclasses.replace(
+        sc.scene,
+        lights=tuple(dataclasses.replace(lt, position=at(lt.position)) for lt in sc.scene.lights),
+        targets=tuple(dataclasses.replace(t, position=at(t.position)) for t in sc.scene.targets))
+    paths = tuple(None if p is None else tuple((t, at(q)) for t, q in p)
+                  for p in sc.light_paths)
+    return dataclasses.replace(sc, scene=scene, light_paths=paths,
+                               info={**sc.info, "varied_angle": turn_deg,
+                                     "varied_scale": scale})
