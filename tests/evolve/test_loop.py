@@ -11,9 +11,16 @@ import pytest
 from esp.errors import RunError
 from esp.evolve.executors import ProcessExecutor, SerialExecutor
 from esp.evolve.loop import evolve
-from esp.evolve.population import Variation, diversity, initial_population
+from esp.evolve.population import (
+    Variation,
+    diversity,
+    eval_seed,
+    initial_population,
+    validation_seed,
+)
 from esp.evolve.settings import EvolutionSettings, ShapingStage
 from esp.store.db import RunStore
+from esp.tasks.evaluate import EvalRequest, evaluate
 
 # A fine speed step, so the short rollouts still give fitness that differs.
 SETTINGS = EvolutionSettings(population=6, generations=3, elite=2, seed=1,
@@ -218,6 +225,25 @@ def test_under_variation_each_generation_meets_new_scenes_and_elites_are_re_eval
     with ProcessExecutor(2) as two:
         run_into(tmp_path / "two", two, VARIED, seeds=[SEEKER])
     assert results(tmp_path / "two") == results(tmp_path / "serial")
+
+
+def test_a_varied_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_path):
+    result = run_into(tmp_path / "run", SerialExecutor(), VARIED, seeds=[SEEKER])
+    last = result.population
+    ranked = sorted(range(len(last)), key=lambda i: (-last[i].fitness, i))
+    params = result.history[-1].task_params
+    requests = [EvalRequest(task=VARIED.task, params=params, seed=eval_seed(VARIED.seed))] + [
+        EvalRequest(task=VARIED.task, params=params, seed=validation_seed(VARIED.seed, d),
+                    variation=VARIED.variation) for d in (1, 2)]
+    means = {i: np.mean([evaluate(last[i].genome, r).fitness for r in requests])
+             for i in ranked}
+    pick = max(ranked, key=lambda i: (means[i], -ranked.index(i)))
+    assert result.champion.genome == last[pick].genome
+    assert result.champion.fitness == pytest.approx(means[pick])
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        generation, row = store.champion(1, "best")
+        assert generation == VARIED.generations - 1 and row.index == pick
+        assert row.fitness == pytest.approx(means[pick])
 
 
 def test_a_stage_recorded_before_a_setting_existed_continues_with_its_default(tmp_path):

@@ -29,6 +29,7 @@ from esp.evolve.population import (
     generation_seed,
     initial_population,
     next_generation,
+    validation_seed,
 )
 from esp.evolve.selection import elite_indices
 from esp.evolve.settings import RUNTIME_ONLY, EvolutionSettings, settings_to_dict
@@ -36,6 +37,11 @@ from esp.store.db import GenerationRow, IndividualRow, RunStore, kill_point
 from esp.tasks.evaluate import EvalRequest, Evaluation, evaluate
 
 EvaluateFn = Callable[[dict, EvalRequest], Evaluation]
+
+# Under scenario variation: the stage champion is the best mean of this many of the last
+# generation's best over the task's own scenes and this many - 1 fresh draws (_validated).
+VALIDATION_CANDIDATES = 5
+VALIDATION_DRAWS = 3
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -147,12 +153,45 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
         generation += 1
 
     finished = done(generation)
+    best = elite_indices([p.fitness for p in population], 1)[0]
+    champion = population[best]
+    if finished and any(settings.variation) and population:
+        best, score = _validated(settings, population, executor, evaluate_fn,
+                                 history[-1].task_params)
+        champion = replace(population[best], fitness=score)
+        if store is not None:
+            store.set_champion(stage_id, "best", generation - 1, best, champion.genome, score)
     if store is not None and finished:
         store.finish_stage(stage_id)
-    best = elite_indices([p.fitness for p in population], 1)[0]
-    return EvolutionResult(champion=population[best], champion_generation=generation - 1,
+    return EvolutionResult(champion=champion, champion_generation=generation - 1,
                            population=tuple(population), history=tuple(history),
                            reached_target=_reached(settings, history), finished=finished)
+
+
+def _validated(settings: EvolutionSettings, population: Sequence[Individual],
+               executor: Executor, evaluate_fn: EvaluateFn, params: dict) -> tuple[int, float]:
+    """(index, mean fitness) of the stage's champion under scenario variation.
+
+    The last generation's best met one draw of scenes, and a lucky draw crowns a lucky
+    creature (seed 3's MOVE TO LIGHT: 0.534 on its draw, 0.072 on the task's own
+    scenes). So the VALIDATION_CANDIDATES best of the last generation are each
+    evaluated on the task's own scenes and VALIDATION_DRAWS - 1 fresh draws, and the
+    highest mean wins (ties: the better ranked)."""
+    ranked = elite_indices([p.fitness for p in population],
+                           min(VALIDATION_CANDIDATES, len(population)))
+    requests = [EvalRequest(task=settings.task, params=params, seed=eval_seed(settings.seed))]
+    requests += [EvalRequest(task=settings.task, params=params,
+                             seed=validation_seed(settings.seed, d),
+                             variation=settings.variation)
+                 for d in range(1, VALIDATION_DRAWS)]
+    results = executor.map(partial(_call, evaluate_fn),
+                           [(population[i].genome, r) for i in ranked for r in requests])
+    scores = [0.0 if isinstance(r, Lost) or not math.isfinite(r.fitness) else float(r.fitness)
+              for r in results]
+    means = [statistics.fmean(scores[k * len(requests):(k + 1) * len(requests)])
+             for k in range(len(ranked))]
+    pick = max(range(len(ranked)), key=lambda k: (means[k], -k))
+    return ranked[pick], means[pick]
 
 
 def _check_same_settings(store: RunStore, stage: str, settings: EvolutionSettings) -> None:

@@ -29,6 +29,7 @@ from esp.genome.switch import random_switch_network
 PURPOSE_INIT = 0
 PURPOSE_BREED = 1
 PURPOSE_EVAL = 2
+PURPOSE_VALIDATE = 3
 
 ORIGINS = ("random", "seed", "fresh", "switch", "elite", "mutation", "crossover", "graft")
 
@@ -48,6 +49,12 @@ def generation_seed(seed: int, generation: int) -> int:
     """Seed of one generation's scenarios under scenario variation (esp.tasks.variation):
     every individual of the generation meets the same scenes, the next generation others."""
     return int(np.random.SeedSequence([seed, generation, PURPOSE_EVAL]).generate_state(1)[0])
+
+
+def validation_seed(seed: int, draw: int) -> int:
+    """Seed of one draw of scenes a varied stage's champion is picked on (never a
+    generation's own)."""
+    return int(np.random.SeedSequence([seed, draw, PURPOSE_VALIDATE]).generate_state(1)[0])
 
 
 @dataclass(frozen=True, kw_only=True)
