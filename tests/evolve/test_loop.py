@@ -244,6 +244,10 @@ def test_a_varied_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_pa
         generation, row = store.champion(1, "best")
         assert generation == VARIED.generations - 1 and row.index == pick
         assert row.fitness == pytest.approx(means[pick])
+    # Continuing the finished stage (the ESP runner does, on resume) reads the pick back.
+    with RunStore.open(tmp_path / "run", write=True) as store:
+        again = evolve(VARIED, executor=SerialExecutor(), store=store, seeds=[SEEKER])
+    assert again.champion == result.champion
 
 
 def test_a_stage_recorded_before_a_setting_existed_continues_with_its_default(tmp_path):

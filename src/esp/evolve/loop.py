@@ -156,11 +156,16 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     best = elite_indices([p.fitness for p in population], 1)[0]
     champion = population[best]
     if finished and any(settings.variation) and population:
-        best, score = _validated(settings, population, executor, evaluate_fn,
-                                 history[-1].task_params)
-        champion = replace(population[best], fitness=score)
-        if store is not None:
-            store.set_champion(stage_id, "best", generation - 1, best, champion.genome, score)
+        if store is not None and _finished_before(store, stage_id):
+            _, row = store.champion(stage_id, "best")  # validated when the stage finished
+            champion = replace(population[row.index], fitness=row.fitness)
+        else:
+            best, score = _validated(settings, population, executor, evaluate_fn,
+                                     history[-1].task_params)
+            champion = replace(population[best], fitness=score)
+            if store is not None:
+                store.set_champion(stage_id, "best", generation - 1, best, champion.genome,
+                                   score)
     if store is not None and finished:
         store.finish_stage(stage_id)
     return EvolutionResult(champion=champion, champion_generation=generation - 1,
@@ -192,6 +197,10 @@ def _validated(settings: EvolutionSettings, population: Sequence[Individual],
              for k in range(len(ranked))]
     pick = max(range(len(ranked)), key=lambda k: (means[k], -k))
     return ranked[pick], means[pick]
+
+
+def _finished_before(store: RunStore, stage_id: int) -> bool:
+    return any(s["id"] == stage_id and s["finished"] for s in store.stages())
 
 
 def _check_same_settings(store: RunStore, stage: str, settings: EvolutionSettings) -> None:
