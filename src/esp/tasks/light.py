@@ -82,7 +82,8 @@ def start_heading(plan, axis: int = 0) -> float:
     return math.atan2(float(rot[1, axis]), float(rot[0, axis]))
 
 
-def _turn(p, angle: float, about=(0.0, 0.0)):
+def turn_point(p, angle: float, about=(0.0, 0.0)):
+    """Point p (x, y[, z]) turned by `angle` (rad) about the vertical through `about`."""
     c, s = math.cos(angle), math.sin(angle)
     x, y = float(p[0]) - about[0], float(p[1]) - about[1]
     return (about[0] + c * x - s * y, about[1] + s * x + c * y, *tuple(p[2:]))
@@ -90,9 +91,9 @@ def _turn(p, angle: float, about=(0.0, 0.0)):
 
 def turn_scene(scene: Scene, angle: float) -> Scene:
     """The scene turned by `angle` (rad) about the vertical through the origin."""
-    lights = tuple(dataclasses.replace(lt, position=_turn(lt.position, angle))
+    lights = tuple(dataclasses.replace(lt, position=turn_point(lt.position, angle))
                    for lt in scene.lights)
-    targets = tuple(dataclasses.replace(t, position=_turn(t.position, angle))
+    targets = tuple(dataclasses.replace(t, position=turn_point(t.position, angle))
                     for t in scene.targets)
     return dataclasses.replace(scene, lights=lights, targets=targets)
 
@@ -106,7 +107,7 @@ def face_locomotion(scenarios: Sequence[Scenario], genome, plan) -> list[Scenari
     facing = Facing(axis=axis, offset=loc, heading=angle)
     out = []
     for sc in scenarios:
-        paths = tuple(None if p is None else tuple((t, _turn(q, angle)) for t, q in p)
+        paths = tuple(None if p is None else tuple((t, turn_point(q, angle)) for t, q in p)
                       for p in sc.light_paths)
         out.append(dataclasses.replace(
             sc, scene=turn_scene(sc.scene, angle), light_paths=paths, facing=facing,

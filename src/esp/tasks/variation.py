@@ -13,6 +13,10 @@ compete on equal scenes while no scene stays the same long enough to be learnt b
 Scenes that share a direction (FIGHT OR FLIGHT's disc and stack at one angle) share a
 draw, so the pair stays a pair. Scenes without lights or targets (the body skills, the
 dark scene) are left as they are. Held-out scenarios are never varied.
+
+Measured (docs/results.md, "Scenario variation"): seed 1's MOVE TO LIGHT reached 35 of 36
+held-out lights varied against 28 of 36 on fixed scenes; TURN TO LIGHT and ATTACK did
+worse varied, so the paper syllabus varies MOVE TO LIGHT only.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from esp.tasks.light import turn_point
 from esp.tasks.registry import Scenario
 
 
@@ -48,11 +53,8 @@ def vary_scenarios(scenarios: Sequence[Scenario], rng: np.random.Generator,
 
 
 def _moved(sc: Scenario, turn: float, scale: float, turn_deg: float) -> Scenario:
-    c, s = math.cos(turn), math.sin(turn)
-
     def at(p):
-        x, y = scale * p[0], scale * p[1]
-        return (c * x - s * y, s * x + c * y, *p[2:])
+        return turn_point((scale * p[0], scale * p[1], *p[2:]), turn)
 
     scene = dataclasses.replace(
         sc.scene,
