@@ -15,7 +15,8 @@ draw, so the pair stays a pair. Scenes without lights or targets (the body skill
 dark scene) are left as they are. Held-out scenarios are never varied.
 
 Measured (docs/results.md, "Scenario variation"): seed 1's MOVE TO LIGHT reached 35 of 36
-held-out lights varied against 28 of 36 on fixed scenes; TURN TO LIGHT and ATTACK did
+held-out lights varied against 28 of 36 on fixed scenes; TURN TO LIGHT, TURN FROM LIGHT,
+RETREAT and ATTACK did
 worse varied, so the paper syllabus varies MOVE TO LIGHT only.
 """
 
