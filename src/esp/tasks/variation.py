@@ -16,8 +16,7 @@ dark scene) are left as they are. Held-out scenarios are never varied.
 
 Measured (docs/results.md, "Scenario variation"): seed 1's MOVE TO LIGHT reached 35 of 36
 held-out lights varied against 28 of 36 on fixed scenes; TURN TO LIGHT, TURN FROM LIGHT,
-RETREAT and ATTACK did
-worse varied, so the paper syllabus varies MOVE TO LIGHT only.
+RETREAT and ATTACK did worse varied, so the paper syllabus varies MOVE TO LIGHT only.
 """
 
 from __future__ import annotations
