@@ -288,7 +288,8 @@ def test_a_lead_in_walks_with_forward_locomotion_alone_then_strikes():
     assert np.all(twin.controls[striking] == 0.0) and twin.controls[walking].any()
     # held-out walks fall between and beyond the trained ones
     held = heldout_scenarios("strike", parsed, 1)
-    assert [round(s.settle - 0.5, 3) for s in held] == [0.675, 0.825, 0.975, 1.125]
+    assert [round(s.settle - 0.5, 3) for s in held] == [0.675, 0.825, 0.975, 1.125,
+                                                        2.5, 4.5, 6.5, 8.5]  # and long walks
     # a creature without FORWARD LOCOMOTION has no walk: its caller's drive holds throughout
     stand = task.adapt(parsed, scenarios, creatures.paddler(), None)
     assert all(s.settle_drive is None for s in stand)

@@ -1,6 +1,6 @@
 """Scenario variation (esp.tasks.variation): each scene turned and scaled within its
-bounds, pairs kept together, empty scenes and held-out scenarios untouched, and an
-evaluation a pure function of its request."""
+bounds, pairs kept together, lead-in walks made longer, empty scenes and held-out
+scenarios untouched, and an evaluation a pure function of its request."""
 
 from __future__ import annotations
 
@@ -80,3 +80,29 @@ def test_requests_vary_their_scenes_by_seed_and_never_given_scenarios():
     # the fitness is a pure function of the request, and the scenes change it
     fit = [evaluate_genome(SEEKER, r).fitness for r in (varied, varied, other)]
     assert fit[0] == fit[1] and fit[0] != fit[2]
+
+
+def test_lead_in_walks_grow_by_their_own_draw_and_nothing_else_moves():
+    base = task_scenarios("strike", friction_spread=0.4, lead_in=0.6)
+    varied = vary_scenarios(base, np.random.default_rng(4), 0.0, 0.0, 3.0)
+    extra = [v.info["varied_lead_in"] for v in varied]
+    assert all(0.0 <= e <= 3.0 for e in extra) and len(set(extra)) == len(extra)
+    for b, v, e in zip(base, varied, extra, strict=True):
+        assert v.settle == pytest.approx(b.settle + e)  # measured from the walk's end
+        assert v.info["lead_in"] == pytest.approx(b.info["lead_in"] + e)
+        assert v.duration == b.duration and v.scene == b.scene
+    # a strike from standing has no walk to lengthen
+    standing = task_scenarios("strike", friction_spread=0.4)
+    assert vary_scenarios(standing, np.random.default_rng(4), 0.0, 0.0, 3.0) == standing
+    # light scenes draw exactly as without a lead-in variation
+    lights = task_scenarios("move_to_light")
+    assert vary_scenarios(lights, np.random.default_rng(3), 20.0, 0.25, 3.0) == \
+        vary_scenarios(lights, np.random.default_rng(3), 20.0, 0.25)
+    # through a request: its seed decides the walks
+    request = EvalRequest(task="strike", seed=1, variation=(0.0, 0.0, 3.0),
+                          params={"friction_spread": 0.4, "lead_in": 0.6})
+    walks = [s.settle for s in prepare(SEEKER, request)[2]]
+    assert walks == [s.settle for s in prepare(SEEKER, request)[2]]
+    other = EvalRequest(task="strike", seed=2, variation=(0.0, 0.0, 3.0),
+                        params={"friction_spread": 0.4, "lead_in": 0.6})
+    assert walks != [s.settle for s in prepare(SEEKER, other)[2]]

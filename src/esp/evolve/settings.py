@@ -70,6 +70,9 @@ class EvolutionSettings:
     vary_distance: float = _opt(
         0.0, "every generation carries each training scene's lights and targets out or in "
         "by its own factor drawn from [1 - this, 1 + this] (esp.tasks.variation)", cli=True)
+    vary_lead_in: float = _opt(
+        0.0, "seconds: every generation makes each training scene's lead-in walk (STRIKE's "
+        "lead_in) longer by its own draw from [0, this] (esp.tasks.variation)", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     survivors: float = _opt(
         0.25, "fraction of each generation, best first, that may become parents", cli=True)
@@ -97,9 +100,9 @@ class EvolutionSettings:
         return params
 
     @property
-    def variation(self) -> tuple[float, float]:
-        """(vary_angle, vary_distance): what EvalRequest.variation takes."""
-        return (self.vary_angle, self.vary_distance)
+    def variation(self) -> tuple[float, float, float]:
+        """(vary_angle, vary_distance, vary_lead_in): what EvalRequest.variation takes."""
+        return (self.vary_angle, self.vary_distance, self.vary_lead_in)
 
 
 def option_fields() -> list:
@@ -280,6 +283,8 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("vary_angle", f"must be in [0, 180] degrees, got {s.vary_angle}")
     if not 0.0 <= s.vary_distance < 1.0:
         bad("vary_distance", f"must be in [0, 1), got {s.vary_distance}")
+    if not 0.0 <= s.vary_lead_in <= 60.0:
+        bad("vary_lead_in", f"must be in [0, 60] seconds, got {s.vary_lead_in}")
     if not 0.0 < s.survivors <= 1.0:
         bad("survivors", f"must be in (0, 1], got {s.survivors}")
     for name in ("crossover_rate", "graft_rate"):

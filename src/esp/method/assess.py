@@ -102,6 +102,9 @@ def _jitter(rng: np.random.Generator, angles, spread: float = 5.0) -> list[float
 # Floors the body skills never trained on (training: friction 1, and with the paper
 # syllabus's friction_spread 0.4 also 0.714 and 1.4), slipperier and grippier.
 HELD_OUT_FRICTIONS = (0.6, 0.8, 1.25, 1.5)
+# A STRIKE from a walk is also tested after walks of this many seconds and 2, 4 and 6
+# more: in ATTACK the strike takes over after seconds of approach, not one.
+LONG_WALK = 2.5
 
 
 def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
@@ -113,9 +116,11 @@ def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
             sc.append(Scenario(name=f"floor friction {friction:g}",
                                scene=Scene(floor_friction=friction),
                                duration=params.duration, settle=params.settle))
-        if task == "strike" and params.lead_in > 0:  # walks between and beyond training's
+        if task == "strike" and params.lead_in > 0:
+            # walks between and beyond training's, then walks as long as ATTACK's approach
             sc = [with_lead_in(s, params, params.lead_in * (1.0 + (k + 0.5) / len(sc)))
-                  for k, s in enumerate(sc)]
+                  for k, s in enumerate(sc)] + [
+                  with_lead_in(s, params, LONG_WALK + 2.0 * k) for k, s in enumerate(sc)]
     elif task in ("turn_to_light", "turn_from_light"):
         angles = (20.0, -20.0, 90.0, -90.0, 165.0, -165.0) if task == "turn_to_light" else (
             5.0, -5.0, 45.0, -45.0, 110.0, -110.0, 180.0)

@@ -32,12 +32,16 @@ from esp.tasks.registry import Scenario
 
 
 def vary_scenarios(scenarios: Sequence[Scenario], rng: np.random.Generator,
-                   angle_deg: float, distance: float) -> list[Scenario]:
-    """Each scenario turned and scaled by its direction's draw (module docstring); its
-    info gains `varied_angle` (degrees) and `varied_scale`."""
+                   angle_deg: float, distance: float, lead_in: float = 0.0
+                   ) -> list[Scenario]:
+    """Each scenario turned and scaled by its direction's draw and its walk made longer
+    by its own (module docstring); its info gains `varied_angle` (degrees) and
+    `varied_scale`, or `varied_lead_in` (seconds)."""
     draws: dict[tuple, tuple[float, float]] = {}
     out = []
     for index, sc in enumerate(scenarios):
+        if lead_in > 0 and sc.info.get("lead_in"):
+            sc = _walked_longer(sc, lead_in * float(rng.random()))
         if not sc.scene.lights and not sc.scene.targets:
             out.append(sc)
             continue
@@ -50,6 +54,13 @@ def vary_scenarios(scenarios: Sequence[Scenario], rng: np.random.Generator,
         turn, scale = draws[key]
         out.append(_moved(sc, math.radians(turn), scale, turn))
     return out
+
+
+def _walked_longer(sc: Scenario, extra: float) -> Scenario:
+    """`sc` with its lead-in walk `extra` seconds longer (measurement starts later)."""
+    return dataclasses.replace(sc, name=f"{sc.name} + {extra:.2f} s", settle=sc.settle + extra,
+                               info={**sc.info, "lead_in": sc.info["lead_in"] + extra,
+                                     "varied_lead_in": extra})
 
 
 def _moved(sc: Scenario, turn: float, scale: float, turn_deg: float) -> Scenario:
