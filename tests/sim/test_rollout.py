@@ -184,6 +184,38 @@ def test_settle_drive_holds_other_values_until_measurement_starts(backend):
     assert np.all(plain.controls[:, 0] == 0.0)
 
 
+def _sigma_creature():
+    """_creature's brain with a sigma node (immediate) between oscillator 303 and muscle 500."""
+    from esp.genome.types import BrainNode
+
+    m = chain_model(segments=3, strength=60.0)
+    ix = index_by_names(m)
+    genome, muscles, receptors = random_brain_genome(np.random.default_rng(3),
+                                                     len(ix.tendons), len(ix.receptor_sites))
+    brain = tuple(dataclasses.replace(n, inputs=(400,)) if n.id == 500 else n
+                  for n in genome.brain) + (BrainNode(id=400, type="sigma", inputs=(303,)),)
+    return ix, compile_brain(dataclasses.replace(genome, brain=brain), muscles, receptors)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_a_sigma_node_held_in_one_phase_runs_free_in_the_other(backend):
+    ix, spec = _sigma_creature()
+    sigma, fed = spec.row(400), spec.row(303)
+    cases = [({}, {400: 1.0}), ({400: 0.25}, {})]  # (drive, settle_drive)
+    for drive, settle_drive in cases:
+        config = RolloutConfig(duration=0.3, settle=0.2, record_every=5, drive=drive,
+                               settle_drive=settle_drive)
+        scene = Scene(lights=(Light(position=(1.0, 0.0, 0.2)),))
+        result = rollout(ix, spec, scene, config, backend=backend)
+        out, times = result.outputs, result.times
+        for held, phase in ((settle_drive, times < 0.2 - 1e-9), (drive, times > 0.2 + 1e-9)):
+            if held:
+                assert np.all(out[phase, sigma] == held[400])
+            else:  # its own sum, clipped: not the other phase's value
+                assert np.allclose(out[phase, sigma], np.clip(out[phase, fed], 0.0, 1.0))
+                assert len(set(np.round(out[phase, sigma], 6))) > 1
+
+
 def test_settle_drive_gives_the_same_rollout_on_both_backends():
     ix, spec = _creature(seed=5)
     scene = Scene(lights=(Light(position=(1.0, 0.0, 0.2)),))

@@ -256,9 +256,10 @@ def test_a_single_blow_is_no_strike_the_weakest_part_counts():
     assert part_peaks(once, 0.5, 3).tolist() == [60.0, 50.0, 55.0]
 
 
-def test_a_lead_in_walks_with_forward_locomotion_alone_then_strikes():
+def test_a_lead_in_walks_with_forward_locomotion_alone_then_strikes_with_it_free():
     from esp.method.assess import heldout_scenarios
     from esp.method.control import drive_nodes
+    from esp.method.encapsulate import sigma_of as sigma_id
     from esp.tasks.evaluate import prepare, run_scenario
 
     creature = load_genome(Path(__file__).parents[2] / "zoo" / "paper-s3" / "06-strike.json")
@@ -276,7 +277,12 @@ def test_a_lead_in_walks_with_forward_locomotion_alone_then_strikes():
     assert np.all(out[walking][:, [sigma[n] for n in sigma if n != "FORWARD LOCOMOTION"]]
                   == 0.0)
     assert np.all(out[striking, sigma["STRIKE"]] == 1.0)
-    assert np.all(out[striking, sigma["FORWARD LOCOMOTION"]] == 0.0)
+    # once measured, FORWARD LOCOMOTION runs free as in ATTACK: its sigma node sums what
+    # feeds it (this STRIKE wires into it), it is no longer held
+    fl = next(n for n in creature.brain if n.id == sigma_id(creature, "FORWARD LOCOMOTION"))
+    fed = np.clip(out[striking][:, [brain.row(i) for i in fl.inputs]].sum(axis=1), 0.0, 1.0)
+    assert np.allclose(out[striking, sigma["FORWARD LOCOMOTION"]], fed)
+    assert out[striking, sigma["FORWARD LOCOMOTION"]].max() > 0.0
     # it walked: the centre of mass moved further than standing through the settle does
     start = int(np.flatnonzero(result.times >= 0.5)[0])
     assert np.hypot(*(result.com[~striking][-1, :2] - result.com[start, :2])) > 0.05
@@ -294,3 +300,46 @@ def test_a_lead_in_walks_with_forward_locomotion_alone_then_strikes():
     stand = task.adapt(parsed, scenarios, creatures.paddler(), None)
     assert all(s.settle_drive is None for s in stand)
     assert evaluate_genome(creatures.paddler(), request).failure is None
+
+
+def test_a_lead_in_can_walk_with_move_to_light_towards_a_light():
+    from esp.method.assess import heldout_scenarios
+    from esp.method.control import drive_nodes
+    from esp.tasks.evaluate import prepare, run_scenario
+    from esp.tasks.light import locomotion_angle, wrap
+    from esp.tasks.strike import lead_drive, skills_driven_by
+
+    creature = load_genome(Path(__file__).parents[2] / "zoo" / "paper-s1" / "06-strike.json")
+    assert skills_driven_by(creature, "MOVE TO LIGHT") == {
+        "FORWARD LOCOMOTION", "LEFT TURN", "RIGHT TURN", "TURN TO LIGHT"}
+    assert skills_driven_by(creature, "FORWARD LOCOMOTION") == set()
+    sigma_ids = {k.name: k.sigma for k in creature.skills}
+    # the walk holds MOVE TO LIGHT on and STRIKE off; what MOVE TO LIGHT drives runs free
+    assert lead_drive(creature, "MOVE TO LIGHT") == {sigma_ids["MOVE TO LIGHT"]: 1.0,
+                                                     sigma_ids["STRIKE"]: 0.0}
+    params = {"duration": 1.0, "settle": 0.5, "friction_spread": 0.4, "lead_in": 0.6,
+              "lead_light": 2.5}
+    task, parsed, scenarios, built, brain = prepare(creature, EvalRequest(task="strike",
+                                                                         params=params))
+    plan = express(creature)
+    heading = start_heading(plan, creature.locomotion_axis or 0) + locomotion_angle(creature)
+    angles = []
+    for sc in scenarios:
+        (light,) = sc.scene.lights
+        x, y, z = light.position
+        assert math.hypot(x, y) == pytest.approx(2.5) and z == pytest.approx(0.021)
+        angles.append(round(math.degrees(wrap(math.atan2(y, x) - heading))))
+    assert angles == [0, 120, -120]
+    result = run_scenario(built, brain, scenarios[0], drive=drive_nodes(creature,
+                                                                          {"STRIKE": 1.0}))
+    walking, striking = result.times < 1.1 - 1e-9, result.times > 1.1 + 1e-9
+    sigma = {name: brain.row(i) for name, i in sigma_ids.items()}
+    out = result.outputs
+    assert np.all(out[walking, sigma["MOVE TO LIGHT"]] == 1.0)
+    assert np.all(out[walking, sigma["STRIKE"]] == 0.0)
+    assert len(set(np.round(out[walking, sigma["FORWARD LOCOMOTION"]], 6))) > 1  # free
+    assert np.all(out[striking, sigma["STRIKE"]] == 1.0)
+    # held out: lights between the trained directions, after short and long walks
+    held = heldout_scenarios("strike", parsed, 1)
+    assert len(held) == 8 and all(len(s.scene.lights) == 1 for s in held)
+    assert [s.info["angle"] for s in held[:4]] == [45.0, 135.0, 225.0, 315.0]

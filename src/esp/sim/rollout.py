@@ -36,7 +36,6 @@ import numpy as np
 
 from esp.body.physics import DEFAULT_PHYSICS, PhysicsSettings
 from esp.brain.compile import BrainSpec
-from esp.brain.nodes import NODE_TYPES
 from esp.sim.native import pyloop as loop_py
 from esp.sim.world import Scene
 
@@ -164,8 +163,8 @@ class RolloutConfig:
     ground impact (`impact_step`); 0 records none. facing: lay the scene out again when
     measurement starts (Facing); None keeps it where it is. settle_drive: node id ->
     value held while settling in place of `drive` (None: `drive` throughout); a node
-    it leaves out runs free while settling. A sigma or gate node held in one phase only
-    is held at 0 in the other (one immediate schedule serves both)."""
+    it leaves out runs free while settling, and a node held only while settling runs
+    free once measured (each phase has its own immediate schedule)."""
 
     duration: float
     settle: float = 0.5
@@ -272,7 +271,8 @@ def rollout(
     for target, mocap in zip(targets, index.target_mocap, strict=True):
         d.mocap_pos[mocap] = (*target.position, 0.0)
     overrides, settling = _phase_holds(brain, config)
-    brain = brain.holding(overrides)  # the same immediate rows as `settling`
+    measured_brain = brain.holding(overrides)
+    brain = brain.holding(settling) if settling != overrides else measured_brain
     dt = float(m.opt.timestep)
     settle_steps = int(round(config.settle / dt))
     total = settle_steps + int(round(config.duration / dt))
@@ -289,7 +289,7 @@ def rollout(
         if not switched and n >= settle_steps:
             if config.facing is not None:
                 paths, turn = _face(config.facing, index, m, d, paths)
-            state.hold(overrides)
+            state.hold(overrides, measured_brain)
             switched = True
         for path, mocap in zip(paths, index.light_mocap, strict=False):
             if path:
@@ -301,19 +301,11 @@ def rollout(
 
 
 def _phase_holds(brain, config: RolloutConfig) -> tuple[dict[int, float], dict[int, float]]:
-    """(row -> value held once measured, row -> value held while settling). A sigma
-    or gate row held in one phase only is held at 0 in the other, so one immediate
-    schedule serves both."""
+    """(row -> value held once measured, row -> value held while settling)."""
     measured = {brain.row(i): float(v) for i, v in config.drive.items()}
     if config.settle_drive is None:
         return measured, measured
-    settling = {brain.row(i): float(v) for i, v in config.settle_drive.items()}
-    immediate = {t.code for t in NODE_TYPES.values() if t.immediate}
-    for held, other in ((measured, settling), (settling, measured)):
-        for r in other:
-            if r not in held and int(brain.types[r]) in immediate:
-                held[r] = 0.0
-    return measured, settling
+    return measured, {brain.row(i): float(v) for i, v in config.settle_drive.items()}
 
 
 def _face(facing: Facing, index: ModelIndex, m, d, paths) -> tuple[list, float]:

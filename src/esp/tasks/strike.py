@@ -44,6 +44,17 @@ body does by falling out of its walk is no strike (without that, seed 2's STRIKE
 stage scored 0.525 with a creature that only stopped walking: 1.06 W from standing).
 A creature without the lead skill has no walk to start from: its measured skill runs
 from the start, as without a lead-in, and is measured from the lead-in's end.
+
+ATTACK approaches its disc with MOVE TO LIGHT, and seed 1's strike trained after
+FORWARD LOCOMOTION walks cleared ATTACK's level after most such walks and after none of
+MOVE TO LIGHT's (docs/results.md). With `lead_light` D > 0 the walk is MOVE TO LIGHT's
+(LIGHT_LEAD_SKILL) towards a light D m away at the height of a disc's light, at 360 k /
+n degrees from the creature's locomotion heading on floor k (it stays there while the
+strike is measured, as the disc does in ATTACK). The walking skill is held at 1 and
+every learned skill it does not drive at 0; the skills it drives (its wires into their
+sigma nodes, followed through: MOVE TO LIGHT's FORWARD LOCOMOTION) run free, as they do
+when it runs in ATTACK, and once measured every skill the walk held runs free too (a
+STRIKE may drive FORWARD LOCOMOTION, as it does in ATTACK).
 """
 
 from __future__ import annotations
@@ -52,12 +63,16 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from esp.sim.world import Light, Target
+from esp.tasks.light import locomotion_angle, locomotion_axis, polar, start_heading, turn_scene
 from esp.tasks.locomotion import horizontal_travel
 from esp.tasks.registry import Scenario, Task, body_weight, flat_ground, register_task
 from esp.tasks.turning import keep_factor
 
-# The skill a lead-in walks with: the paper syllabus's first, every later skill's gait.
+# The skill a lead-in walks with: the paper syllabus's first, every later skill's gait;
+# with a light to walk to, the skill ATTACK approaches its disc with.
 LEAD_SKILL = "FORWARD LOCOMOTION"
+LIGHT_LEAD_SKILL = "MOVE TO LIGHT"
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -72,7 +87,9 @@ class StrikeParams:
     centre of mass's horizontal travel while measured in body lengths: a strike on the
     spot, not a bounding gait (0: travel is free).
     lead_in: s > 0 walks with LEAD_SKILL before the measured skill takes over, longer
-    on each floor (see above; 0: the strike starts from standing)."""
+    on each floor (see above; 0: the strike starts from standing).
+    lead_light: m > 0 walks with LIGHT_LEAD_SKILL instead, towards a light that far
+    away (see above)."""
 
     duration: float = 3.0
     settle: float = 0.5
@@ -82,6 +99,7 @@ class StrikeParams:
     floors: int = 3
     drift_tolerance: float = 0.0
     lead_in: float = 0.0
+    lead_light: float = 0.0
 
 
 def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
@@ -106,7 +124,8 @@ class Strike(Task):
         floors = flat_ground(params)
         if params.lead_in <= 0:
             return floors
-        return [with_lead_in(s, params, params.lead_in * (1.0 + k / len(floors)))
+        return [with_lead_in(with_lead_light(s, params, 360.0 * k / len(floors)), params,
+                             params.lead_in * (1.0 + k / len(floors)))
                 for k, s in enumerate(floors)]
 
     def adapt(self, params, scenarios, genome, plan):
@@ -114,7 +133,10 @@ class Strike(Task):
         if gait is not None:
             scenarios = [replace(s, info={**s.info, "gait_peak": float(gait)})
                          for s in scenarios]
-        walk = lead_drive(genome, LEAD_SKILL)
+        if plan is not None and params.lead_light > 0:  # angles from the locomotion heading
+            heading = start_heading(plan, locomotion_axis(genome)) + locomotion_angle(genome)
+            scenarios = [replace(s, scene=turn_scene(s.scene, heading)) for s in scenarios]
+        walk = lead_drive(genome, LIGHT_LEAD_SKILL if params.lead_light > 0 else LEAD_SKILL)
         return [replace(s, settle_drive=walk) if s.info.get("lead_in") else s
                 for s in scenarios]
 
@@ -142,13 +164,42 @@ def with_lead_in(scenario: Scenario, params: StrikeParams, seconds: float) -> Sc
                    settle=params.settle + seconds, info={**scenario.info, "lead_in": seconds})
 
 
+def with_lead_light(scenario: Scenario, params: StrikeParams, angle: float) -> Scenario:
+    """`scenario` with the lead-in's light (lead_light) at `angle` degrees, if any."""
+    if params.lead_light <= 0:
+        return scenario
+    height = Target(kind="disc", position=(0.0, 0.0)).disc_heights()[0]
+    light = Light(position=polar(angle, params.lead_light, height))
+    return replace(scenario, name=f"{scenario.name}, light {angle:+g} deg",
+                   scene=replace(scenario.scene, lights=(light,)),
+                   info={**scenario.info, "angle": angle, "distance": params.lead_light})
+
+
 def lead_drive(genome, skill: str) -> dict[int, float] | None:
-    """Sigma node id -> value for a walk with `skill` alone (1 for it, 0 for every other
-    learned skill); None if the genome has not learned it."""
+    """Sigma node id -> value for a walk with `skill`: 1 for it, 0 for every learned
+    skill it does not drive (skills_driven_by: those run free); None if the genome has
+    not learned it."""
     sigmas = {k.name: k.sigma for k in genome.skills}
     if skill not in sigmas:
         return None
-    return {sigma: float(name == skill) for name, sigma in sigmas.items()}
+    free = skills_driven_by(genome, skill)
+    return {sigma: float(name == skill) for name, sigma in sigmas.items() if name not in free}
+
+
+def skills_driven_by(genome, skill: str) -> set[str]:
+    """The learned skills whose sigma node `skill`'s own nodes feed, and those theirs
+    feed, and so on (never `skill` itself)."""
+    owner = {n: k.name for k in genome.skills for n in k.nodes}
+    inputs = {n.id: n.inputs for n in genome.brain}
+    feeds = {k.name: {owner.get(i) for i in inputs.get(k.sigma, ())} for k in genome.skills}
+    driven, todo = set(), [skill]
+    while todo:
+        source = todo.pop()
+        for name, feeders in feeds.items():
+            if source in feeders and name not in driven and name != skill:
+                driven.add(name)
+                todo.append(name)
+    return driven
 
 
 def part_peaks(result, settle: float, parts: int) -> np.ndarray:

@@ -98,10 +98,13 @@ class LoopState:
     destroyed_step = property(lambda self: int(self.ist[IST_DESTROYED]))
     impact_step = property(lambda self: int(self.ist[IST_IMPACT]))
 
-    def hold(self, values: dict[int, float]) -> None:
+    def hold(self, values: dict[int, float], spec: BrainSpec | None = None) -> None:
         """Hold `values` (row -> value) from the next step on, in place of the rows held
-        so far; both backends read them. The immediate schedule was made for the rows
-        `spec` holds, so only rows of other node types may start or stop being held."""
+        so far; both backends read them. The immediate schedule is made for the rows a
+        spec holds: where immediate rows start or stop being held, pass the same brain
+        scheduled for `values` (BrainSpec.holding) as `spec`."""
+        if spec is not None:
+            self.spec = spec
         self.overrides = dict(values)
         self.override_row = _i32(list(values))
         self.override_value = _f64(list(values.values()))
