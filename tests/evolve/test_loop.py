@@ -227,14 +227,20 @@ def test_under_variation_each_generation_meets_new_scenes_and_elites_are_re_eval
     assert results(tmp_path / "two") == results(tmp_path / "serial")
 
 
-def test_a_varied_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_path):
-    result = run_into(tmp_path / "run", SerialExecutor(), VARIED, seeds=[SEEKER])
+# Fixed scenes, champion picked on validation draws turned and scaled as VARIED's are.
+VALIDATED = EvolutionSettings(**{**VARIED.__dict__, "vary_angle": 0.0, "vary_distance": 0.0,
+                                 "validate_angle": 30.0, "validate_distance": 0.3})
+
+
+@pytest.mark.parametrize("settings", [VARIED, VALIDATED], ids=["varied", "fixed scenes"])
+def test_a_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_path, settings):
+    result = run_into(tmp_path / "run", SerialExecutor(), settings, seeds=[SEEKER])
     last = result.population
     ranked = sorted(range(len(last)), key=lambda i: (-last[i].fitness, i))
     params = result.history[-1].task_params
-    requests = [EvalRequest(task=VARIED.task, params=params, seed=eval_seed(VARIED.seed))] + [
-        EvalRequest(task=VARIED.task, params=params, seed=validation_seed(VARIED.seed, d),
-                    variation=VARIED.variation) for d in (1, 2)]
+    requests = [EvalRequest(task=settings.task, params=params, seed=eval_seed(settings.seed))] + [
+        EvalRequest(task=settings.task, params=params, seed=validation_seed(settings.seed, d),
+                    variation=(30.0, 0.3, 0.0)) for d in (1, 2)]
     means = {i: np.mean([evaluate(last[i].genome, r).fitness for r in requests])
              for i in ranked}
     pick = max(ranked, key=lambda i: (means[i], -ranked.index(i)))
@@ -242,11 +248,11 @@ def test_a_varied_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_pa
     assert result.champion.fitness == pytest.approx(means[pick])
     with RunStore.open(tmp_path / "run", write=False) as store:
         generation, row = store.champion(1, "best")
-        assert generation == VARIED.generations - 1 and row.index == pick
+        assert generation == settings.generations - 1 and row.index == pick
         assert row.fitness == pytest.approx(means[pick])
     # Continuing the finished stage (the ESP runner does, on resume) reads the pick back.
     with RunStore.open(tmp_path / "run", write=True) as store:
-        again = evolve(VARIED, executor=SerialExecutor(), store=store, seeds=[SEEKER])
+        again = evolve(settings, executor=SerialExecutor(), store=store, seeds=[SEEKER])
     assert again.champion == result.champion
 
 

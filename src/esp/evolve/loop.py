@@ -38,8 +38,9 @@ from esp.tasks.evaluate import EvalRequest, Evaluation, evaluate
 
 EvaluateFn = Callable[[dict, EvalRequest], Evaluation]
 
-# Under scenario variation: the stage champion is the best mean of this many of the last
-# generation's best over the task's own scenes and this many - 1 fresh draws (_validated).
+# Under scenario variation (or validate_angle): the stage champion is the best mean of
+# this many of the last generation's best over the task's own scenes and this many - 1
+# fresh draws (_validated).
 VALIDATION_CANDIDATES = 5
 VALIDATION_DRAWS = 3
 
@@ -155,7 +156,7 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     finished = done(generation)
     best = elite_indices([p.fitness for p in population], 1)[0]
     champion = population[best]
-    if finished and any(settings.variation) and population:
+    if finished and any(settings.validation) and population:
         if store is not None and _finished_before(store, stage_id):
             _, row = store.champion(stage_id, "best")  # validated when the stage finished
             champion = replace(population[row.index], fitness=row.fitness)
@@ -175,19 +176,22 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
 
 def _validated(settings: EvolutionSettings, population: Sequence[Individual],
                executor: Executor, evaluate_fn: EvaluateFn, params: dict) -> tuple[int, float]:
-    """(index, mean fitness) of the stage's champion under scenario variation.
+    """(index, mean fitness) of the stage's champion under scenario variation, or
+    validation draws (EvolutionSettings.validation).
 
     The last generation's best met one draw of scenes, and a lucky draw crowns a lucky
     creature (seed 3's MOVE TO LIGHT: 0.534 on its draw, 0.072 on the task's own
-    scenes). So the VALIDATION_CANDIDATES best of the last generation are each
-    evaluated on the task's own scenes and VALIDATION_DRAWS - 1 fresh draws, and the
-    highest mean wins (ties: the better ranked)."""
+    scenes); on fixed scenes the best can be the one fitted closest to them (seed 1's
+    FIGHT OR FLIGHT: 0.572 on its four directions, none of eight held out). So the
+    VALIDATION_CANDIDATES best of the last generation are each evaluated on the task's
+    own scenes and VALIDATION_DRAWS - 1 fresh draws, and the highest mean wins (ties:
+    the better ranked)."""
     ranked = elite_indices([p.fitness for p in population],
                            min(VALIDATION_CANDIDATES, len(population)))
     requests = [EvalRequest(task=settings.task, params=params, seed=eval_seed(settings.seed))]
     requests += [EvalRequest(task=settings.task, params=params,
                              seed=validation_seed(settings.seed, d),
-                             variation=settings.variation)
+                             variation=settings.validation)
                  for d in range(1, VALIDATION_DRAWS)]
     results = executor.map(partial(_call, evaluate_fn),
                            [(population[i].genome, r) for i in ranked for r in requests])

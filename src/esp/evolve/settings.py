@@ -73,6 +73,14 @@ class EvolutionSettings:
     vary_lead_in: float = _opt(
         0.0, "seconds: every generation makes each training scene's lead-in walk (STRIKE's "
         "lead_in) longer by its own draw from [0, this] (esp.tasks.variation)", cli=True)
+    validate_angle: float = _opt(
+        0.0, "degrees: a stage whose scenes are not varied picks its champion the way a "
+        "varied stage does, of the last generation's five best the best mean over the "
+        "task's own scenes and two draws turned by up to this (esp.evolve.loop._validated)",
+        cli=True)
+    validate_distance: float = _opt(
+        0.0, "with validate_angle: the validation draws also carry lights and targets by "
+        "a factor from [1 - this, 1 + this]", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     survivors: float = _opt(
         0.25, "fraction of each generation, best first, that may become parents", cli=True)
@@ -103,6 +111,15 @@ class EvolutionSettings:
     def variation(self) -> tuple[float, float, float]:
         """(vary_angle, vary_distance, vary_lead_in): what EvalRequest.variation takes."""
         return (self.vary_angle, self.vary_distance, self.vary_lead_in)
+
+    @property
+    def validation(self) -> tuple[float, float, float]:
+        """The variation a finished stage's champion is picked on: the stage's own when
+        it is varied, else (validate_angle, validate_distance, 0); zeros: no pick, the
+        last generation's best is the champion."""
+        if any(self.variation):
+            return self.variation
+        return (self.validate_angle, self.validate_distance, 0.0)
 
 
 def option_fields() -> list:
@@ -283,6 +300,10 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("vary_angle", f"must be in [0, 180] degrees, got {s.vary_angle}")
     if not 0.0 <= s.vary_distance < 1.0:
         bad("vary_distance", f"must be in [0, 1), got {s.vary_distance}")
+    if not 0.0 <= s.validate_angle <= 180.0:
+        bad("validate_angle", f"must be in [0, 180] degrees, got {s.validate_angle}")
+    if not 0.0 <= s.validate_distance < 1.0:
+        bad("validate_distance", f"must be in [0, 1), got {s.validate_distance}")
     if not 0.0 <= s.vary_lead_in <= 60.0:
         bad("vary_lead_in", f"must be in [0, 60] seconds, got {s.vary_lead_in}")
     if not 0.0 < s.survivors <= 1.0:
