@@ -54,6 +54,17 @@ def test_the_turns_creature_does_each_skill_alone(task, skill, check):
     assert ev.fitness == pytest.approx(meta("turns")["skills"][skill]["fitness"], rel=1e-9)
 
 
+def test_the_seed1_fighter_scores_its_recorded_fight_or_flight():
+    from esp.method.control import evaluate_driven
+
+    genome = load_genome(ZOO / "seed1-fight.json")
+    skill = meta("seed1-fight")["skills"]["FIGHT OR FLIGHT"]
+    ev = evaluate_driven(genome, EvalRequest(task=skill["task"], params=skill["params"]),
+                         {"FIGHT OR FLIGHT": 1.0})
+    assert ev.failure is None and [k.name for k in genome.skills][-1] == "FIGHT OR FLIGHT"
+    assert ev.fitness == pytest.approx(skill["fitness"], rel=1e-9)
+
+
 COLLECTED = sorted(p.parent for p in ZOO.glob("*/assess.json"))
 
 
