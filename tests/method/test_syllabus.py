@@ -79,6 +79,10 @@ def test_text_and_svg_show_order_dependencies_and_pandemonium(tmp_path):
      "skill 'R'.copies", "not a skill learned before it"),
     (('task = "right_turn"', 'task = "right_turn"\ncopies = "F"'),
      "skill 'R'.copies", "a list of skill names"),
+    (('task = "right_turn"', 'task = "strike"\nparams = { lead_in = 0.6 }'),
+     "skill 'R'.params.lead_in", "walks with 'FORWARD LOCOMOTION', which is not learned"),
+    (('task = "right_turn"', 'task = "strike"\nparams = { lead_in = 0.6, lead_light = 2.5 }'),
+     "skill 'R'.params.lead_light", "walks with 'MOVE TO LIGHT', which is not learned"),
 ])
 def test_every_mistake_names_file_skill_and_key(tmp_path, edit, field, words):
     old, new = edit

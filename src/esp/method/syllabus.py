@@ -177,6 +177,7 @@ def syllabus_from_dict(data: Any, source: str = "<syllabus>") -> Syllabus:
         if name in names[:i]:
             bad(f"skill[{i}].name", f"two skills are named {name!r}")
     _check_uses(skills, source)
+    _check_lead_ins(skills, source)
     groups = _pandemonium(data.get("pandemonium", []), names, source)
     name = data.get("name", Path(source).stem)
     if not isinstance(name, str) or not name:
@@ -263,6 +264,22 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     return SkillSpec(name=name, task=task, params=dict(params), uses=tuple(uses),
                      allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
                      copies=tuple(copies))
+
+
+def _check_lead_ins(skills: list[SkillSpec], source: str) -> None:
+    """A STRIKE that starts from a walk needs the walking skill learned before it."""
+    from esp.tasks.strike import LEAD_SKILL, LIGHT_LEAD_SKILL
+
+    for i, s in enumerate(skills):
+        if s.task != "strike" or float(s.params.get("lead_in", 0.0)) <= 0:
+            continue
+        lit = float(s.params.get("lead_light", 0.0)) > 0
+        walker = LIGHT_LEAD_SKILL if lit else LEAD_SKILL
+        if walker not in [k.name for k in skills[:i]]:
+            key = "lead_light" if lit else "lead_in"
+            raise InputError(source, f"{_where(s.name)}.params.{key}",
+                             f"the lead-in walks with {walker!r}, which is not learned before "
+                             f"this skill")
 
 
 def _check_uses(skills: list[SkillSpec], source: str) -> None:
