@@ -52,8 +52,8 @@ def generation_seed(seed: int, generation: int) -> int:
 
 
 def validation_seed(seed: int, draw: int) -> int:
-    """Seed of one draw of scenes a varied stage's champion is picked on (never a
-    generation's own)."""
+    """Seed of one draw of scenes a finished stage's champion is picked on under
+    variation or validate_angle (never a generation's own)."""
     return int(np.random.SeedSequence([seed, draw, PURPOSE_VALIDATE]).generate_state(1)[0])
 
 
