@@ -5,6 +5,7 @@ Adds `esp pick` and `esp syllabus show`, and extends three core commands:
   runs a syllabus (esp.method.runner); `--plugin` also works with a plain `--task`;
 - `esp resume RUN` continues a syllabus run as well as a plain one;
 - `esp trace GENOME --drive SKILL=VALUE ... [--scene FILE]` holds skills' sigma nodes.
+Also `esp assess`, `esp collect` and `esp forget` (esp.method.forget).
 """
 
 from __future__ import annotations
@@ -102,6 +103,15 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
     p.add_argument("--rescore", action="store_true", help="score and assess a collected "
                    "folder's creatures again with today's tasks, in place")
     handlers["collect"] = cmd_collect
+
+    p = sub.add_parser("forget", help="write the creature as it was before it learned a "
+                       "skill, to run that stage and the later ones again")
+    p.add_argument("genome", type=Path)
+    p.add_argument("skill", help="the first skill to forget (it and every later one go)")
+    p.add_argument("--out", type=Path, required=True, help="genome file to write")
+    p.add_argument("--syllabus", default="paper", help="the syllabus the creature learned "
+                   "(built-in name or TOML file): says which stage measured its gait peak")
+    handlers["forget"] = cmd_forget
 
     core_evolve, core_resume, core_trace = (handlers["evolve"], handlers["resume"],
                                             handlers["trace"])
@@ -357,4 +367,24 @@ def cmd_collect(args: argparse.Namespace) -> int:
     report = collect(args.run, args.out, seed=args.seed, earlier=args.earlier)
     print(f"{len(report['stages'])} stage champions, final.json, assess.json and README.md "
           f"written to {args.out}")
+    return 0
+
+
+def cmd_forget(args: argparse.Namespace) -> int:
+    from esp.genome.codec import load_genome, save_genome
+    from esp.method.forget import forget
+    from esp.method.syllabus import load_syllabus
+
+    if args.out.resolve() == args.genome.resolve():
+        raise InputError("<argument>", "out", "give another file than the genome read")
+    genome = load_genome(args.genome)
+    syllabus = load_syllabus(args.syllabus)
+    names = [k.name for k in genome.skills]
+    gone = names[names.index(args.skill):] if args.skill in names else []
+    strikes = {k.name for k in syllabus.skills if k.task == "strike"}
+    before = forget(genome, args.skill, str(args.genome),
+                    clear_gait_peak=any(n in strikes for n in gone))
+    save_genome(before, args.out)
+    print(f"{args.out}: {args.genome} before {args.skill} ({len(before.skills)} skills: "
+          f"{', '.join(k.name for k in before.skills)})")
     return 0
