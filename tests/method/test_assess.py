@@ -142,3 +142,28 @@ def test_the_paper_syllabus_learns_all_ten_skills_in_order(tmp_path):
     assert [list(g) for g in final["pandemonium"]] == [
         ["LEFT TURN", "RIGHT TURN"], ["TURN TO LIGHT", "TURN FROM LIGHT"],
         ["MOVE TO LIGHT", "STRIKE"], ["ATTACK", "RETREAT"]]
+
+
+@pytest.mark.parametrize("task", ["turn_to_light", "turn_from_light"])
+@pytest.mark.parametrize("seconds, final, success", [
+    (1.5, 10.0, True),     # turned onto the heading and kept it
+    (0.0, 40.0, False),    # started aimed and turned off it
+    (2.0, 150.0, False),   # swept past the heading (a spin)
+    (6.0, 10.0, False),    # aimed, but too late
+    (None, 35.0, False)])  # never aimed
+def test_an_orientation_success_is_aimed_in_time_and_still_aimed_at_the_end(
+        task, seconds, final, success):
+    figures = {"seconds_to_aim": seconds, "final_error_deg": final}
+    assert CRITERIA[task].test(figures) is success
+
+
+def test_a_creature_that_turns_towards_a_light_behind_fails_turn_from_light():
+    from esp.genome.codec import load_genome
+    from esp.method.assess import assess_skill, paper_tasks
+
+    task, params = paper_tasks()["TURN FROM LIGHT"]
+    report = assess_skill(load_genome(ZOO / "seed1-fight.json"), "TURN FROM LIGHT", task,
+                          params, seed=1)
+    # Seed 1 (weak right turn) starts facing away from this light and turns round to it.
+    behind = [r for r in report["results"] if r["scenario"].startswith("held-out +175")]
+    assert behind and not any(r["success"] for r in behind)

@@ -45,6 +45,12 @@ IMPACT = FightParams().impact_ratio  # body weights: ATTACK's "sufficiently stro
 MARGIN = FightParams().impact_margin  # ... and this much above the creature's gaits
 
 
+def _aimed(i: dict) -> bool:
+    """Aimed within 5 s and still aimed at the end: a turn that sweeps past the heading
+    and goes on (a spin), or a start already aimed that turns off it, is not aiming."""
+    return _reached(i, "seconds_to_aim", 5.0) and i["final_error_deg"] < 30.0
+
+
 def _counted_blow(i: dict) -> bool:
     level = max(IMPACT, i.get("gait_body_weights", 0.0) + MARGIN)
     blow = i["weakest_blow_body_weights"]
@@ -60,11 +66,11 @@ CRITERIA: dict[str, Criterion] = {
     "right_turn": Criterion(
         text="turns at least a quarter turn clockwise while staying within one body length",
         test=lambda i: i["rotation"] >= math.pi / 2 and i["drift_body_lengths"] <= 1.0),
-    "turn_to_light": Criterion(text="heading error under 30 degrees within 5 s",
-                               test=lambda i: _reached(i, "seconds_to_aim", 5.0)),
+    "turn_to_light": Criterion(
+        text="heading error under 30 degrees within 5 s and at the end", test=_aimed),
     "turn_from_light": Criterion(
-        text="heading error from straight away under 30 degrees within 5 s",
-        test=lambda i: _reached(i, "seconds_to_aim", 5.0)),
+        text="heading error from straight away under 30 degrees within 5 s and at the end",
+        test=_aimed),
     "move_to_light": Criterion(text="comes within one body length of the light",
                                test=lambda i: i["closest_body_lengths"] <= 1.0),
     "strike": Criterion(
