@@ -23,6 +23,33 @@ def test_heading_follows_counter_clockwise_rotation_over_several_turns():
     assert np.allclose(psi, angles)
 
 
+def _mul(a, b):
+    w = a[:, 0] * b[:, 0] - np.sum(a[:, 1:] * b[:, 1:], axis=1)
+    v = a[:, :1] * b[:, 1:] + b[:, :1] * a[:, 1:] + np.cross(a[:, 1:], b[:, 1:])
+    return np.concatenate([w[:, None], v], axis=1)
+
+
+def test_a_root_rearing_through_the_vertical_has_not_turned():
+    # Facing +x, the root pitches up about its y axis past the vertical and on to its
+    # back: its x axis now points at -x, but it turned nothing about the vertical.
+    pitch = np.linspace(0.0, -0.9 * math.pi, 60)
+    q = np.stack([np.cos(pitch / 2), 0 * pitch, np.sin(pitch / 2), 0 * pitch], 1)
+    assert np.allclose(heading_angles(q, 0), 0.0, atol=1e-9)
+    # ... and a yaw while it stands on end (the axis pointing up) still counts.
+    yaw = np.linspace(0.0, math.pi / 3, 60)
+    up = np.tile([math.cos(-math.pi / 4), 0.0, math.sin(-math.pi / 4), 0.0], (60, 1))
+    psi = heading_angles(_mul(yaw_quats(yaw), up), 0)
+    assert psi[-1] == pytest.approx(math.pi / 3, abs=1e-6)
+
+
+def test_a_tilted_root_heads_where_its_axis_points():
+    # 40 degrees nose-down, then yawing: the axis is flat enough, so psi is its heading.
+    yaw = np.linspace(0.0, 3 * math.pi, 150)
+    tilt = np.tile([math.cos(math.radians(20)), 0.0, math.sin(math.radians(20)), 0.0],
+                   (150, 1))
+    assert np.allclose(heading_angles(_mul(yaw_quats(yaw), tilt), 0), yaw)
+
+
 def test_a_root_lying_on_its_side_uses_its_more_horizontal_axis():
     # 90 degrees about y: the root's x axis points down, its y axis stays horizontal.
     q = np.array([math.cos(math.pi / 4), 0.0, math.sin(math.pi / 4), 0.0])

@@ -3,11 +3,17 @@
 "The fitness function rewarding the ability to rotate counterclockwise while largely
 maintaining position" (4.2), and clockwise in the same way (4.3).
 
-Heading. The creature's heading psi(t) is the angle about the world vertical of one
-horizontal reference axis fixed in the root segment: of the root's own x and y axes, the
-one more nearly horizontal when measurement starts (a creature resting on its side still
-has a well defined heading). psi is unwrapped frame by frame, so several whole turns add
-up. `heading_angles` computes it; the light tasks steer by the same definition.
+Heading. The creature's heading psi(t) starts as the angle about the world vertical of
+one horizontal reference axis fixed in the root segment: of the root's own x and y axes,
+the one more nearly horizontal when measurement starts (a creature resting on its side
+still has a well defined heading). From there psi follows that axis's heading frame by
+frame, unwrapped, so several whole turns add up; but while the axis points more than 60
+degrees up or down it has no heading to follow, and psi follows the root's rotation
+about the world vertical instead (the vertical part of each frame's rotation): a root
+that rears up, tips through the vertical or lands on its back turns psi only by what it
+turned about the vertical (seed 1's TURN FROM LIGHT reared its root past the vertical
+and its "heading" jumped 180 degrees in 0.05 s). `heading_angles` computes it; the light
+tasks steer by the same definition.
 
 Fitness, for sign d = +1 (LEFT TURN, counter-clockwise seen from above) or -1 (RIGHT TURN):
     rotation  = d * (psi(end) - psi(start))                    radians, after settling
@@ -65,11 +71,42 @@ def reference_axis(quat0: np.ndarray) -> int:
     return 0 if abs(root_axis(q, 0)[0, 2]) <= abs(root_axis(q, 1)[0, 2]) else 1
 
 
+# Below this horizontal length (unit axis) the reference axis is too steep to head
+# anywhere (60 degrees from the horizontal).
+FLAT_ENOUGH = 0.5
+
+
 def heading_angles(root_quat: np.ndarray, axis: int) -> np.ndarray:
-    """Unwrapped heading (rad, counter-clockwise from world +x) of root axis `axis` for
-    each frame's root quaternion [F, 4]."""
-    v = root_axis(np.asarray(root_quat, np.float64), axis)
-    return np.unwrap(np.arctan2(v[:, 1], v[:, 0]))
+    """Heading (rad, counter-clockwise from world +x) for each frame's root quaternion
+    [F, 4] (w, x, y, z): root axis `axis`'s heading in the first frame, then frame by
+    frame the change of that heading while the axis lies flat enough in both frames,
+    else the root's rotation about the world vertical (module docstring)."""
+    q = np.asarray(root_quat, np.float64)
+    if not len(q):
+        return np.zeros(0)
+    v = root_axis(q, axis)
+    flat = np.hypot(v[:, 0], v[:, 1]) >= FLAT_ENOUGH
+    along = np.arctan2(v[:, 1], v[:, 0])
+    steps = np.where(flat[1:] & flat[:-1], _wrap(np.diff(along)), yaw_steps(q))
+    return along[0] + np.concatenate(([0.0], np.cumsum(steps)))
+
+
+def _wrap(a: np.ndarray) -> np.ndarray:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def yaw_steps(q: np.ndarray) -> np.ndarray:
+    """[F-1] rotation (rad) about the world vertical from each frame to the next: the
+    vertical component of the rotation vector of q[k+1] * conj(q[k])."""
+    a, b = q[1:], q[:-1] * np.array([1.0, -1.0, -1.0, -1.0])
+    w = a[:, 0] * b[:, 0] - np.sum(a[:, 1:] * b[:, 1:], axis=1)
+    vec = a[:, :1] * b[:, 1:] + b[:, :1] * a[:, 1:] + np.cross(a[:, 1:], b[:, 1:])
+    sign = np.where(w < 0.0, -1.0, 1.0)  # the shorter way round
+    w, vec = w * sign, vec * sign[:, None]
+    norm = np.linalg.norm(vec, axis=1)
+    angle = 2.0 * np.arctan2(norm, w)
+    scale = np.where(norm > 1e-12, angle / np.maximum(norm, 1e-12), 2.0)
+    return vec[:, 2] * scale
 
 
 def measured_rotation(result, settle: float) -> float:
