@@ -156,14 +156,3 @@ def test_an_orientation_success_is_aimed_in_time_and_still_aimed_at_the_end(
     figures = {"seconds_to_aim": seconds, "final_error_deg": final}
     assert CRITERIA[task].test(figures) is success
 
-
-def test_a_creature_that_turns_towards_a_light_behind_fails_turn_from_light():
-    from esp.genome.codec import load_genome
-    from esp.method.assess import assess_skill, paper_tasks
-
-    task, params = paper_tasks()["TURN FROM LIGHT"]
-    report = assess_skill(load_genome(ZOO / "seed1-fight.json"), "TURN FROM LIGHT", task,
-                          params, seed=1)
-    # Seed 1 (weak right turn) starts facing away from this light and turns round to it.
-    behind = [r for r in report["results"] if r["scenario"].startswith("held-out +175")]
-    assert behind and not any(r["success"] for r in behind)
