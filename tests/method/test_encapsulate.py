@@ -313,6 +313,41 @@ def test_a_copied_skill_drives_the_muscles_as_the_skill_does_whatever_its_sigma(
                                               params={"duration": 2.0})).fitness == 0.0
 
 
+def test_a_swapped_copy_of_turn_to_light_wires_each_turn_where_the_skill_wires_the_other():
+    from pathlib import Path
+
+    from esp.genome.codec import load_genome
+    from esp.method.control import drive_nodes
+    from esp.method.encapsulate import copy_skill, encapsulate, sigma_of
+    from esp.method.syllabus import load_syllabus
+    from esp.tasks.evaluate import evaluate_genome
+
+    seed2 = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "seed2-attack.json")
+    left, right = sigma_of(seed2, "LEFT TURN"), sigma_of(seed2, "RIGHT TURN")
+    def added(copied):  # node id -> inputs the copy gave an existing node
+        old = {n.id: n.inputs for n in seed2.brain}
+        return {n.id: n.inputs[len(old[n.id]):] for n in copied.brain
+                if n.id in old and n.inputs != old[n.id]}
+
+    copies = {swap: copy_skill(seed2, "TURN TO LIGHT", swap)
+              for swap in (None, ("LEFT TURN", "RIGHT TURN"))}
+    for copied in copies.values():
+        validate(copied)  # later skills reading the skill's gates get no new inputs
+        assert {left, right} <= set(added(copied))
+    plain, swapped = added(copies[None]), added(copies[("LEFT TURN", "RIGHT TURN")])
+    assert swapped[left] == plain[right] and swapped[right] == plain[left]
+    assert all(swapped[k] == v for k, v in plain.items() if k not in (left, right))
+    # As the new skill of a TURN FROM LIGHT stage, the swapped copy turns away.
+    groups = load_syllabus("paper").pandemonium
+    request = EvalRequest(task="turn_from_light", params={"duration": 8.0, "settle": 1.0})
+    scores = {}
+    for swap, copied in copies.items():
+        enc = encapsulate(copied, "TURN FROM LIGHT", groups)
+        scores[swap] = evaluate_genome(enc, request, drive=drive_nodes(
+            enc, {"TURN FROM LIGHT": 1.0})).fitness
+    assert scores[("LEFT TURN", "RIGHT TURN")] > scores[None] + 0.1
+
+
 def test_a_fresh_network_drives_every_muscle_through_its_sigma_with_every_skill_off():
     from pathlib import Path
 

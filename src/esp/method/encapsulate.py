@@ -146,15 +146,23 @@ def sigma_of(genome: Genome, skill: str) -> int:
                      f"(learned: {known})")
 
 
-def copy_skill(genome: Genome, name: str) -> Genome:
+def copy_skill(genome: Genome, name: str, swap: tuple[str, str] | None = None) -> Genome:
     """The genome plus an unlocked copy of skill `name`'s own nodes, wired like them but
     straight into the sigma nodes its gates feed, so the copy drives the muscles (and
     earlier skills) as the skill does with its sigma at 1, whatever its sigma is. A new
     stage may start from it (syllabus `copies`): a STRIKE grown out of the gait's own
-    oscillators starts at the gait's force, not at standing still."""
+    oscillators starts at the gait's force, not at standing still.
+
+    `swap` (two learned skills): what the skill wires into one's sigma node the copy
+    wires into the other's (syllabus `swapped_copies`): TURN TO LIGHT with its turns
+    swapped turns the creature away from the light, and its eyes say when to stop."""
     skill = next((k for k in genome.skills if k.name == name), None)
     if skill is None:
         sigma_of(genome, name)  # raises, naming the learned skills
+    sigmas = {}
+    if swap is not None:
+        a, b = sigma_of(genome, swap[0]), sigma_of(genome, swap[1])
+        sigmas = {a: b, b: a}
     by_id = {n.id: n for n in genome.brain}
     gate_source = {g: by_id[g].inputs[0] for g in skill.nodes if by_id[g].type == "gate"}
     own = [i for i in skill.nodes if i not in gate_source]
@@ -162,9 +170,14 @@ def copy_skill(genome: Genome, name: str) -> Genome:
     twin = {i: next_id + k for k, i in enumerate(own)}
     copies = [replace(by_id[i], id=twin[i], locked=False,
                       inputs=tuple(twin.get(s, s) for s in by_id[i].inputs)) for i in own]
-    brain = []
+    extra: dict[int, list[int]] = {}
     for n in genome.brain:
-        extra = tuple(twin.get(gate_source[s], gate_source[s]) for s in n.inputs
-                      if s in gate_source)
-        brain.append(replace(n, inputs=n.inputs + extra) if extra else n)
+        if n.type != "sigma":
+            continue  # a later skill's node reading the gate is not what the skill drives
+        for s in n.inputs:
+            if s in gate_source:
+                target = sigmas.get(n.id, n.id)
+                extra.setdefault(target, []).append(twin.get(gate_source[s], gate_source[s]))
+    brain = [replace(n, inputs=n.inputs + tuple(extra[n.id])) if n.id in extra else n
+             for n in genome.brain]
     return replace(genome, brain=tuple(brain) + tuple(copies))

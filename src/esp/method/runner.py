@@ -35,10 +35,16 @@ from esp.genome.codec import genome_from_dict, genome_to_dict, save_genome
 from esp.genome.mutate import Permissions
 from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
 from esp.method.encapsulate import copy_skill, encapsulate
-from esp.method.syllabus import SkillSpec, Syllabus, syllabus_from_dict, syllabus_to_dict
+from esp.method.syllabus import (
+    SkillSpec,
+    Syllabus,
+    mirrored_uses,
+    syllabus_from_dict,
+    syllabus_to_dict,
+)
 from esp.store.db import RunStore, kill_point
 from esp.tasks.evaluate import EvalRequest, evaluate
-from esp.tasks.registry import get_task, load_plugins
+from esp.tasks.registry import load_plugins
 
 KIND = "esp"
 PICKS = ("best", "ask")
@@ -93,9 +99,7 @@ def stage_settings(plan: RunPlan, index: int, attempt: int) -> EvolutionSettings
 def permissions(skill: SkillSpec, syllabus: Syllabus) -> Permissions:
     """What the stage of `skill` may evolve; `mirrored` names two used skills whose tasks
     are mirror images (esp.tasks.registry.Task.mirror)."""
-    task_of = {k.name: k.task for k in syllabus.skills}
-    mirrored = next(((a, b) for a in skill.uses for b in skill.uses
-                     if get_task(task_of[a]).mirror == task_of[b]), None)
+    mirrored = mirrored_uses(skill, syllabus.skills)
     return Permissions(body=skill.allow.body, muscles=skill.allow.muscles,
                        photoreceptors=skill.allow.photoreceptors, uses=tuple(skill.uses),
                        mirrored=mirrored)
@@ -200,17 +204,21 @@ class PandemoniumEvaluate:
         return evaluate_genome(enc, request, drive=drive_nodes(enc, {self.skill: 1.0}))
 
 
-def _stage_seeds(seed_doc: dict | None, skill: SkillSpec) -> list[dict] | None:
+def _stage_seeds(seed_doc: dict | None, skill: SkillSpec,
+                 syllabus: Syllabus) -> list[dict] | None:
     """Generation 0's seed genomes: the creature so far, and for each skill the stage
-    `copies`, the creature with an unlocked copy of that skill's nodes (generation 0 is
-    then the seeds and mutants of each in turn)."""
+    `copies`, the creature with an unlocked copy of that skill's nodes, and for each it
+    `swapped_copies`, one whose copy swaps the stage's two mirror-image used skills
+    (generation 0 is then the seeds and mutants of each in turn)."""
     if seed_doc is None:
         return None
     seeds = [seed_doc]
-    if skill.copies:
+    if skill.copies or skill.swapped_copies:
         genome = genome_from_dict(seed_doc, "<run>")
-        seeds += [json.loads(json.dumps(genome_to_dict(copy_skill(genome, name)),
-                                        sort_keys=True)) for name in skill.copies]
+        swap = mirrored_uses(skill, syllabus.skills)
+        copies = [copy_skill(genome, name) for name in skill.copies]
+        copies += [copy_skill(genome, name, swap) for name in skill.swapped_copies]
+        seeds += [json.loads(json.dumps(genome_to_dict(c), sort_keys=True)) for c in copies]
     return seeds
 
 
@@ -277,7 +285,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                             evaluate_fn=stage_evaluate(skill, syllabus, plan.plugins),
                             store=store, stage=stage_name(skill.name, a),
                             variation=Variation(permissions=permissions(skill, syllabus)),
-                            seeds=_stage_seeds(seed_doc, skill),
+                            seeds=_stage_seeds(seed_doc, skill, syllabus),
                             on_generation=on_generation)
             results.append((a, result))
             if result.reached_target or settings.target_fitness is None:

@@ -35,7 +35,8 @@ from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_
 from esp.tasks.registry import get_task, load_plugins
 
 _TOP_KEYS = {"name", "description", "defaults", "skill", "pandemonium"}
-_SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies"}
+_SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies",
+               "swapped_copies"}
 _ALLOW_KEYS = ("muscles", "photoreceptors", "body")
 # Settings a skill may not set in `evolution`: they come from `task` and `params`, or
 # (workers, executor) never change results and belong to the command line.
@@ -64,6 +65,7 @@ class SkillSpec:
     evolution: Mapping[str, Any] = field(default_factory=dict)
     attempts: int = 1
     copies: tuple[str, ...] = ()
+    swapped_copies: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -114,6 +116,7 @@ def syllabus_to_dict(s: Syllabus) -> dict:
             "skill": [{"name": k.name, "task": k.task, "uses": list(k.uses),
                        "params": dict(k.params), "evolution": dict(k.evolution),
                        "attempts": k.attempts, "copies": list(k.copies),
+                       "swapped_copies": list(k.swapped_copies),
                        "allow": {a: getattr(k.allow, a) for a in _ALLOW_KEYS}}
                       for k in s.skills]}
 
@@ -178,6 +181,7 @@ def syllabus_from_dict(data: Any, source: str = "<syllabus>") -> Syllabus:
             bad(f"skill[{i}].name", f"two skills are named {name!r}")
     _check_uses(skills, source)
     _check_lead_ins(skills, source)
+    _check_swaps(skills, source)
     groups = _pandemonium(data.get("pandemonium", []), names, source)
     name = data.get("name", Path(source).stem)
     if not isinstance(name, str) or not name:
@@ -248,6 +252,9 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     copies = raw.get("copies", [])
     if not isinstance(copies, list) or not all(isinstance(c, str) for c in copies):
         bad(f"{where}.copies", "expected a list of skill names")
+    swapped = raw.get("swapped_copies", [])
+    if not isinstance(swapped, list) or not all(isinstance(c, str) for c in swapped):
+        bad(f"{where}.swapped_copies", "expected a list of skill names")
     allow_raw = raw.get("allow", {})
     if not isinstance(allow_raw, Mapping):
         bad(f"{where}.allow", "expected a table (muscles, photoreceptors, body)")
@@ -263,7 +270,24 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
             "joints are locked once it is encapsulated (section 3.2)")
     return SkillSpec(name=name, task=task, params=dict(params), uses=tuple(uses),
                      allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
-                     copies=tuple(copies))
+                     copies=tuple(copies), swapped_copies=tuple(swapped))
+
+
+def mirrored_uses(skill: SkillSpec, skills: Sequence[SkillSpec]) -> tuple[str, str] | None:
+    """Two skills `skill` uses whose tasks are mirror images (LEFT TURN, RIGHT TURN)."""
+    task_of = {k.name: k.task for k in skills}
+    return next(((a, b) for a in skill.uses for b in skill.uses
+                 if a in task_of and b in task_of
+                 and get_task(task_of[a]).mirror == task_of[b]), None)
+
+
+def _check_swaps(skills: list[SkillSpec], source: str) -> None:
+    """A copy with swapped outputs swaps the two mirror-image skills the stage uses."""
+    for s in skills:
+        if s.swapped_copies and mirrored_uses(s, skills) is None:
+            raise InputError(source, f"{_where(s.name)}.swapped_copies",
+                             "a swapped copy swaps two used skills whose tasks mirror "
+                             "each other (LEFT TURN and RIGHT TURN); this skill uses none")
 
 
 def _check_lead_ins(skills: list[SkillSpec], source: str) -> None:
@@ -313,10 +337,11 @@ def _check_uses(skills: list[SkillSpec], source: str) -> None:
                 raise InputError(source, f"{_where(s.name)}.uses",
                                  f"uses {u!r}, which is not learned before it; list "
                                  f"{u!r} earlier in the file")
-        for c in s.copies:
-            if c not in names[:i]:
-                raise InputError(source, f"{_where(s.name)}.copies",
-                                 f"copies {c!r}, which is not a skill learned before it")
+        for key, listed in (("copies", s.copies), ("swapped_copies", s.swapped_copies)):
+            for c in listed:
+                if c not in names[:i]:
+                    raise InputError(source, f"{_where(s.name)}.{key}",
+                                     f"copies {c!r}, which is not a skill learned before it")
 
 
 def _pandemonium(raw: Any, names: list[str], source: str) -> tuple[tuple[str, ...], ...]:
