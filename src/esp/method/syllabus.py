@@ -16,6 +16,8 @@ A syllabus is TOML (docs/method.md has the full format):
     attempts = 2                     # independent tries while the target is missed
     copies = ["FORWARD LOCOMOTION"]  # earlier skills half of generation 0 starts from,
                                      # as unlocked copies (esp.method.encapsulate.copy_skill)
+    swapped_copies = []              # the same, the copy's wires into the two mirror-image
+                                     # skills the stage uses swapped (TURN FROM LIGHT)
 
 Loading validates everything before anything runs and explains each mistake with the
 file, the skill and the key (esp.errors.InputError).
