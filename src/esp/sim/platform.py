@@ -5,7 +5,7 @@ floating point differs in its last bits between releases and between CPU makers,
 creature's trial is chaotic enough to carry that into a different score (zoo/forward's
 walker: 0.922 recorded with MuJoCo 4.0.1 on an Intel Xeon, 0.929 with 4.0.1 and 0.935
 with 4.1.0 on an AMD EPYC). Exact figures are therefore recorded with the platform they
-came from (zoo/platform.json), and compared exactly only on that platform.
+came from (zoo/platform.toml), and compared exactly only on that platform.
 """
 
 from __future__ import annotations

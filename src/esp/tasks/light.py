@@ -53,7 +53,7 @@ import numpy as np
 from esp.sim.rollout import Facing
 from esp.sim.world import Light, Scene
 from esp.tasks.registry import Scenario, Task, press_scale, register_task
-from esp.tasks.turning import heading_angles
+from esp.tasks.turning import heading_angles, wrap
 
 TO_ANGLES = (45.0, 135.0, -135.0, -45.0)
 FROM_ANGLES = (0.0, 10.0, -10.0, 20.0, -20.0, 35.0, -35.0, 55.0, -55.0, 90.0, -90.0,
@@ -125,10 +125,6 @@ def measured(result, settle: float) -> int:
     """Index of the first frame at or after `settle` seconds."""
     times = np.asarray(result.times)
     return min(int(np.searchsorted(times, settle - 1e-9)), max(len(times) - 1, 0))
-
-
-def wrap(a):
-    return (np.asarray(a) + math.pi) % (2 * math.pi) - math.pi
 
 
 def _axis(scenario: Scenario) -> int:

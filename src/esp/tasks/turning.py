@@ -87,12 +87,13 @@ def heading_angles(root_quat: np.ndarray, axis: int) -> np.ndarray:
     v = root_axis(q, axis)
     flat = np.hypot(v[:, 0], v[:, 1]) >= FLAT_ENOUGH
     along = np.arctan2(v[:, 1], v[:, 0])
-    steps = np.where(flat[1:] & flat[:-1], _wrap(np.diff(along)), yaw_steps(q))
+    steps = np.where(flat[1:] & flat[:-1], wrap(np.diff(along)), yaw_steps(q))
     return along[0] + np.concatenate(([0.0], np.cumsum(steps)))
 
 
-def _wrap(a: np.ndarray) -> np.ndarray:
-    return (a + math.pi) % (2 * math.pi) - math.pi
+def wrap(a):
+    """Angles (rad) wrapped into [-pi, pi)."""
+    return (np.asarray(a) + math.pi) % (2 * math.pi) - math.pi
 
 
 def yaw_steps(q: np.ndarray) -> np.ndarray:
