@@ -10,7 +10,7 @@ import pytest
 
 from esp.errors import RunError
 from esp.evolve.executors import ProcessExecutor, SerialExecutor
-from esp.evolve.loop import evolve
+from esp.evolve.loop import _stalled, evolve
 from esp.evolve.population import (
     Variation,
     diversity,
@@ -19,7 +19,7 @@ from esp.evolve.population import (
     validation_seed,
 )
 from esp.evolve.settings import EvolutionSettings, ShapingStage
-from esp.store.db import RunStore
+from esp.store.db import GenerationRow, RunStore
 from esp.tasks.evaluate import EvalRequest, evaluate
 
 # A fine speed step, so the short rollouts still give fitness that differs.
@@ -94,6 +94,41 @@ def test_a_target_met_while_shaping_eases_the_task_does_not_end_the_stage(tmp_pa
     # every generation meets 0.0; the first under the final parameters is generation 2
     assert result.reached_target and len(result.history) == 3
     assert result.history[-1].task_params["duration"] == 0.6
+
+
+def _rows(bests, params_of=lambda g: {}):
+    return [GenerationRow(generation=g, task_params={**SETTINGS.task_params, **params_of(g)},
+                          best=b, mean=b, median=b, diversity=0.0, failures=0, evaluations=1,
+                          evals_per_second=1.0, wall_time=0.0) for g, b in enumerate(bests)]
+
+
+def test_a_stage_stalls_only_after_n_generations_without_a_rise_on_the_final_task():
+    stall = EvolutionSettings(**{**SETTINGS.__dict__, "generations": 20,
+                                 "stall_generations": 3})
+    assert not _stalled(stall, _rows([0.1, 0.2, 0.2, 0.2]))
+    assert _stalled(stall, _rows([0.1, 0.2, 0.2, 0.2, 0.2]))
+    assert not _stalled(stall, _rows([0.1, 0.2, 0.2, 0.2, 0.3]))
+    never = EvolutionSettings(**{**stall.__dict__, "stall_generations": 0})
+    assert not _stalled(never, _rows([0.2] * 10))
+    # generations under shaping's eased task do not count
+    shaped = EvolutionSettings(**{**stall.__dict__, "shaping": (
+        ShapingStage(from_generation=4, params={"duration": 0.6}),)})
+    eased = _rows([0.5] * 6, lambda g: {"duration": 0.5 if g < 4 else 0.6})
+    assert not _stalled(shaped, eased)
+    assert _stalled(shaped, eased + _rows([0.5] * 2, lambda g: {"duration": 0.6}))
+
+
+def test_a_stalled_stage_ends_finished_without_its_target(tmp_path):
+    stall = EvolutionSettings(**{**SETTINGS.__dict__, "generations": 12,
+                                 "stall_generations": 1, "target_fitness": 100.0})
+    result = run_into(tmp_path / "run", SerialExecutor(), stall)
+    bests = [h.best for h in result.history]
+    assert result.finished and not result.reached_target
+    # it ran on while each generation beat the one before, and not one generation more
+    assert all(b > a for a, b in zip(bests[:-2], bests[1:-1], strict=True))
+    assert len(bests) == 12 or bests[-1] == bests[-2]
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        assert store.stages()[0]["finished"]
 
 
 def test_seed_genomes_start_generation_zero():

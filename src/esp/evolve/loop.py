@@ -1,10 +1,11 @@
 """The generational loop (paper section 2.1), with shaping and a resumable record.
 
 `evolve` runs one stage: generation 0 (random, or from seed genomes), then breeding and
-evaluation until `generations` or until the best fitness reaches `target_fitness`. With a
-store, each generation is written in one transaction once it is evaluated, and a stage
-that already has generations continues after the last complete one: a resumed run gives
-exactly the results of an uninterrupted one. The ESP runner calls `evolve` once per stage
+evaluation until `generations`, until the best fitness reaches `target_fitness`, or until
+it has not risen for `stall_generations`. With a store, each generation is written in one
+transaction once it is evaluated, and a stage that already has generations continues
+after the last complete one: a resumed run gives exactly the results of an uninterrupted
+one. The ESP runner calls `evolve` once per stage
 with its own seed genomes, Variation (permissions) and stage name.
 """
 
@@ -105,7 +106,7 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     prev_params = history[-1].task_params if history else None
 
     def done(gen_count: int) -> bool:
-        reached = _reached(settings, history)
+        reached = _reached(settings, history) or _stalled(settings, history)
         return reached or gen_count >= settings.generations
 
     generation = start
@@ -227,9 +228,23 @@ def _reached(settings: EvolutionSettings, history: Sequence[GenerationRow]) -> b
     target = settings.target_fitness
     if target is None or not history:
         return False
-    final = settings.params_at(max([settings.generations, *(
-        s.from_generation for s in settings.shaping)]))
+    final = _final_params(settings)
     return _key(history[-1].task_params) == _key(final) and history[-1].best >= target
+
+
+def _stalled(settings: EvolutionSettings, history: Sequence[GenerationRow]) -> bool:
+    """The best has not risen for `stall_generations` generations of the final task: a
+    population stuck on one solution rarely leaves it (seed 2's TURN TO LIGHT sat at
+    0.3175 from generation 5 to 79), and a fresh attempt costs no more than the rest."""
+    n = settings.stall_generations
+    final = _key(_final_params(settings))
+    tail = [h.best for h in history if _key(h.task_params) == final]
+    return n > 0 and len(tail) > n and max(tail[-n:]) <= tail[-n - 1]
+
+
+def _final_params(settings: EvolutionSettings) -> dict:
+    return settings.params_at(max([settings.generations, *(
+        s.from_generation for s in settings.shaping)]))
 
 
 def _stats(generation: int, params: dict, population: Sequence[Individual], evaluations: int,

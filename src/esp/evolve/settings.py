@@ -96,6 +96,10 @@ class EvolutionSettings:
                                "default: RAY_ADDRESS, else a local Ray instance)", cli=True)
     target_fitness: float | None = _opt(
         None, "stop early once the best fitness reaches this (default: never)", cli=True)
+    stall_generations: int = _opt(
+        0, "end the stage early once its best fitness under the final task parameters "
+        "has not risen for this many generations (0: never); an ESP stage with attempts "
+        "left then starts its next attempt", cli=True)
     shaping: tuple[ShapingStage, ...] = _opt(
         tuple, "fitness schedule: task parameter overrides from a generation on")
 
@@ -296,6 +300,8 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("fresh_networks", f"must be in [0, 1], got {s.fresh_networks}")
     if not 0.0 <= s.switch_networks <= 1.0 - s.fresh_networks:
         bad("switch_networks", f"must be in [0, 1 - fresh_networks], got {s.switch_networks}")
+    if s.stall_generations < 0:
+        bad("stall_generations", f"must be 0 (never) or more, got {s.stall_generations}")
     if not 0.0 <= s.vary_angle <= 180.0:
         bad("vary_angle", f"must be in [0, 180] degrees, got {s.vary_angle}")
     if not 0.0 <= s.vary_distance < 1.0:
