@@ -98,8 +98,8 @@ class EvolutionSettings:
         None, "stop early once the best fitness reaches this (default: never)", cli=True)
     stall_generations: int = _opt(
         0, "end the stage early once its best fitness under the final task parameters "
-        "has not risen for this many generations (0: never); an ESP stage with attempts "
-        "left then starts its next attempt", cli=True)
+        "has not risen for this many generations (0: never; not with scenario variation); "
+        "an ESP stage with attempts left then starts its next attempt", cli=True)
     shaping: tuple[ShapingStage, ...] = _opt(
         tuple, "fitness schedule: task parameter overrides from a generation on")
 
@@ -302,6 +302,11 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("switch_networks", f"must be in [0, 1 - fresh_networks], got {s.switch_networks}")
     if s.stall_generations < 0:
         bad("stall_generations", f"must be 0 (never) or more, got {s.stall_generations}")
+    if s.stall_generations and any(s.variation):
+        # Each varied generation's best met its own draw: one lucky draw would stall it.
+        bad("stall_generations", "cannot be used with vary_angle, vary_distance or "
+            "vary_lead_in: each generation's best is scored on scenes of its own, so the "
+            "bests of two generations do not compare")
     if not 0.0 <= s.vary_angle <= 180.0:
         bad("vary_angle", f"must be in [0, 180] degrees, got {s.vary_angle}")
     if not 0.0 <= s.vary_distance < 1.0:
