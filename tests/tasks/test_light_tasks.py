@@ -193,14 +193,14 @@ def test_move_to_light_spreads_its_lights_over_distances_mirror_angles_opposite(
 
 
 def test_move_to_light_pays_half_for_the_approach_made_by_reach_by():
-    # zoo/turns walking straight on (FORWARD LOCOMOTION alone) towards a light 4 m ahead:
-    # at half time it is further away than at the end.
+    # zoo/turns walking straight on (FORWARD LOCOMOTION alone, 1.4 m/s) towards a light
+    # 6 m ahead: at half time it is further away than at the end.
     walker = load_genome(Path(__file__).parents[2] / "zoo" / "turns.json")
     catch = express(walker).body_length
 
     def run(reach_by):
         ev = evaluate_driven(walker, EvalRequest(task="move_to_light", params={
-            "duration": 4.0, "moving": 0.0, "distance": 4.0, "reach_by": reach_by}),
+            "duration": 4.0, "moving": 0.0, "distance": 6.0, "reach_by": reach_by}),
             {"FORWARD LOCOMOTION": 1.0})
         return ev.fitness, ev.details["scenarios"]
 

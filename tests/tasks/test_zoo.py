@@ -55,10 +55,7 @@ def test_the_evolved_walker_covers_a_body_length_per_second_over_ten_seconds():
 @pytest.mark.parametrize("task,skill,check", [
     ("forward", "FORWARD LOCOMOTION", lambda d: d["body_lengths_per_second"] >= 1.0),
     ("left_turn", "LEFT TURN", lambda d: d["rotation"] > 3.14 and d["drift_body_lengths"] < 1),
-    pytest.param("right_turn", "RIGHT TURN",
-                 lambda d: d["rotation"] > 3.14 and d["drift_body_lengths"] < 1,
-                 marks=pytest.mark.xfail(reason="zoo/turns's right turn turns 0.14 times "
-                                         "with MuJoCo 4.1.0 (0.84 on 4.0.1): re-evolve it")),
+    ("right_turn", "RIGHT TURN", lambda d: d["rotation"] > 3.14 and d["drift_body_lengths"] < 1),
 ])
 def test_the_turns_creature_does_each_skill_alone(task, skill, check):
     # rotation is already signed for the task: positive is the asked-for direction.
