@@ -5,8 +5,8 @@ evaluation until `generations`, until the best fitness reaches `target_fitness`,
 it has not risen for `stall_generations`. With a store, each generation is written in one
 transaction once it is evaluated, and a stage that already has generations continues
 after the last complete one: a resumed run gives exactly the results of an uninterrupted
-one. The ESP runner calls `evolve` once per stage
-with its own seed genomes, Variation (permissions) and stage name.
+one. The ESP runner calls `evolve` once per stage with its own seed genomes, Variation
+(permissions) and stage name.
 """
 
 from __future__ import annotations
@@ -235,7 +235,7 @@ def _reached(settings: EvolutionSettings, history: Sequence[GenerationRow]) -> b
 def _stalled(settings: EvolutionSettings, history: Sequence[GenerationRow]) -> bool:
     """The best has not risen for `stall_generations` generations of the final task: a
     population stuck on one solution rarely leaves it (seed 2's TURN TO LIGHT sat at
-    0.3175 from generation 5 to 79), and a fresh attempt costs no more than the rest."""
+    0.317 from generation 12 to 45), and a fresh attempt costs no more than the rest."""
     n = settings.stall_generations
     final = _key(_final_params(settings))
     tail = [h.best for h in history if _key(h.task_params) == final]
