@@ -23,6 +23,7 @@ from esp.genome.crossover import crossover, graft
 from esp.genome.limits import MorphologyLimits
 from esp.genome.mutate import MutationRates, Permissions, mutate
 from esp.genome.random import random_genome, random_skill_network
+from esp.genome.steer import random_steering_network
 from esp.genome.switch import random_switch_network
 
 # The `purpose` entry of every SeedSequence, so streams never overlap.
@@ -31,7 +32,8 @@ PURPOSE_BREED = 1
 PURPOSE_EVAL = 2
 PURPOSE_VALIDATE = 3
 
-ORIGINS = ("random", "seed", "fresh", "switch", "elite", "mutation", "crossover", "graft")
+ORIGINS = ("random", "seed", "fresh", "switch", "steer", "elite", "mutation", "crossover",
+           "graft")
 
 
 def rng_for(seed: int, generation: int, index: int, purpose: int) -> np.random.Generator:
@@ -103,6 +105,20 @@ class Variation:
                                   new_eyes=self.permissions.photoreceptors)
         return _plain(genome_to_dict(g))
 
+    @property
+    def can_steer(self) -> bool:
+        """Whether the stage uses two skills and may grow the eyes a steering network
+        needs."""
+        return self.can_switch and self.permissions.photoreceptors
+
+    def steer(self, genome: dict, rng: np.random.Generator) -> dict:
+        """The genome with a random steering network between the two skills the stage
+        uses."""
+        g = _decode(genome)
+        g = random_steering_network(rng, g, tuple(self.permissions.uses),
+                                    built_frame(g, self.limits), limits=self.limits)
+        return _plain(genome_to_dict(g))
+
     def mutate(self, genome: dict, rng: np.random.Generator) -> dict:
         g = mutate(_decode(genome), rng, rates=self.rates, permissions=self.permissions,
                    limits=self.limits)
@@ -134,6 +150,18 @@ class Variation:
         return _plain(genome_to_dict(g))
 
 
+def built_frame(genome, limits: MorphologyLimits) -> tuple[np.ndarray, float, int]:
+    """(root rotation matrix, world angle of the locomotion heading, locomotion axis) in
+    the creature's built pose: where a steering network's eyes go."""
+    from esp.body.express import express
+    from esp.tasks.light import locomotion_angle, locomotion_axis, start_heading
+
+    plan = express(genome, limits=limits)
+    axis = locomotion_axis(genome)
+    return (np.asarray(plan.segments[0].rotation_matrix),
+            start_heading(plan, axis) + locomotion_angle(genome), axis)
+
+
 def _decode(genome: dict):
     return genome_from_dict(genome, "<population>")
 
@@ -151,12 +179,15 @@ def initial_population(settings: EvolutionSettings, variation: Variation,
     up to the population size, the last `fresh_networks` of those instead the seed with
     a random network of new nodes (Variation.fresh), the `switch_networks` before them
     the seed with a random switch between its two used skills (Variation.switch; mutants
-    in a stage that does not use two)."""
+    in a stage that does not use two), the `steering_networks` before those the seed
+    with a random steering network between them (Variation.steer; mutants in a stage
+    that does not use two or may not grow eyes)."""
     out: list[Individual] = []
     size = settings.population if seeds else settings.population * settings.initial_factor
     grown = size - len(seeds or ())
     fresh_from = size - round(settings.fresh_networks * grown)
     switch_from = fresh_from - round(settings.switch_networks * grown)
+    steer_from = switch_from - round(settings.steering_networks * grown)
     for index in range(size):
         rng = rng_for(settings.seed, 0, index, PURPOSE_INIT)
         if not seeds:
@@ -172,6 +203,10 @@ def initial_population(settings: EvolutionSettings, variation: Variation,
             k = index % len(seeds)
             out.append(Individual(genome=variation.switch(_plain(seeds[k]), rng),
                                   origin="switch", parents=(k,)))
+        elif index >= steer_from and variation.can_steer:
+            k = index % len(seeds)
+            out.append(Individual(genome=variation.steer(_plain(seeds[k]), rng),
+                                  origin="steer", parents=(k,)))
         else:
             k = index % len(seeds)
             out.append(Individual(genome=variation.mutate(_plain(seeds[k]), rng),

@@ -63,6 +63,11 @@ class EvolutionSettings:
         0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills, "
         "the fraction that is a seed given a random switch between them (an eye, a "
         "threshold, maybe a latch; esp.genome.switch) instead of a mutant of it", cli=True)
+    steering_networks: float = _opt(
+        0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills "
+        "and may grow eyes, the fraction that is a seed given a random steering network "
+        "between them (two mirrored eyes, each side's brighter reading over a threshold "
+        "into one skill; esp.genome.steer) instead of a mutant of it", cli=True)
     vary_angle: float = _opt(
         0.0, "degrees: every generation turns each training scene's lights and targets "
         "about the creature's start by its own angle drawn from [-this, +this], the same "
@@ -300,6 +305,9 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("fresh_networks", f"must be in [0, 1], got {s.fresh_networks}")
     if not 0.0 <= s.switch_networks <= 1.0 - s.fresh_networks:
         bad("switch_networks", f"must be in [0, 1 - fresh_networks], got {s.switch_networks}")
+    if not 0.0 <= s.steering_networks <= 1.0 - s.fresh_networks - s.switch_networks:
+        bad("steering_networks", "must be in [0, 1 - fresh_networks - switch_networks], "
+            f"got {s.steering_networks}")
     if s.stall_generations < 0:
         bad("stall_generations", f"must be 0 (never) or more, got {s.stall_generations}")
     if s.stall_generations and any(s.variation):

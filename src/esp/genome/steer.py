@@ -1,0 +1,111 @@
+"""Random steering networks: a first guess for a stage that steers with two turn skills.
+
+TURN TO LIGHT and TURN FROM LIGHT choose, moment by moment, between LEFT TURN and
+RIGHT TURN (a pandemonium group): turn one way while the light is on one side, the
+other way while it is on the other, neither while it is where it should be. A steering
+network says that with a pair of new eyes on the root, mirror images of each other
+about the creature's locomotion heading (at +phi and -phi, tilted up a little): the
+amount by which one eye reads brighter than the other, over a threshold, drives one
+skill's sigma node, and the other way round the other's. Half the time it also turns
+while neither eye sees a light at all (a light behind), through a complement of their
+summed reading. Which skill gets which side is drawn at random, so half the networks
+steer towards the light and half away: evolution keeps whichever the task pays for.
+
+Hand-wired on seed 2's TURN TO LIGHT start creature (docs/results.md), eyes at +-80
+degrees, a threshold of 0.05 and the search turn scored 0.844 on the training lights
+and passed 10 of 12 held-out lights, where its evolved TURN TO LIGHT passed 4: a
+thresholded difference turns at full strength or not at all, which suits turn gaits
+that do nothing (or turn the wrong way) at half strength. Evolution starting from the
+bare creature has to find both eyes and all the wires at once;
+EvolutionSettings.steering_networks puts such guesses into generation 0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
+from esp.genome.sync import normalize
+from esp.genome.types import BrainNode, Genome, Photoreceptor
+
+SIDE_RANGE = (30.0, 120.0)   # degrees either side of the locomotion heading
+LIFT_RANGE = (0.0, 0.4)      # upward component of an eye's direction, before normalising
+LEVEL_RANGE = (0.01, 0.2)    # threshold on one eye's reading over the other's
+SEARCH_PROBABILITY = 0.5
+BLIND_LEVEL = 0.02           # summed reading below which neither eye sees a light
+NODES = 7                    # at most, besides the two eye nodes
+
+
+def random_steering_network(rng: np.random.Generator, genome: Genome,
+                            skills: tuple[str, str], frame: tuple[np.ndarray, float, int],
+                            limits: MorphologyLimits = DEFAULT_LIMITS) -> Genome:
+    """The creature with a steering network between two learned skills (module
+    docstring). `frame`: the built pose's root rotation matrix (root to world), the
+    world angle of the locomotion heading (rad) and the locomotion axis; the eyes are
+    placed from it. A creature that rolls about its y axis (axis 1) spins its root's
+    other axes, so its eyes go on the axle's two ends, the only directions that keep
+    their heading. The creature unchanged if it lacks a skill or has no room for two
+    eyes and the nodes."""
+    sigma = {k.name: k.sigma for k in genome.skills}
+    if not all(name in sigma for name in skills) or \
+            len(genome.brain) + 2 + NODES > limits.max_brain_nodes or \
+            len(genome.photoreceptors) + 2 > limits.max_photoreceptors:
+        return genome
+    rotation, heading, axis = frame
+    bare = genome
+    eyes = []
+    for local in _eye_directions(rng, np.asarray(rotation), heading, axis):
+        genome, eye = _new_eye(genome, local, limits)
+        if eye is None:
+            return bare
+        eyes.append(eye)
+    left, right = eyes
+    level = float(rng.uniform(*LEVEL_RANGE))
+    nid = genome.next_id()
+    nodes = [BrainNode(id=nid, type="difference", inputs=(left, right)),
+             BrainNode(id=nid + 1, type="threshold", params={"level": level}, inputs=(nid,)),
+             BrainNode(id=nid + 2, type="difference", inputs=(right, left)),
+             BrainNode(id=nid + 3, type="threshold", params={"level": level},
+                       inputs=(nid + 2,))]
+    left_skill, right_skill = skills if rng.random() < 0.5 else skills[::-1]
+    extra = {sigma[left_skill]: [nid + 1], sigma[right_skill]: [nid + 3]}
+    if rng.random() < SEARCH_PROBABILITY:
+        nodes += [BrainNode(id=nid + 4, type="sum", inputs=(left, right)),
+                  BrainNode(id=nid + 5, type="threshold", params={"level": BLIND_LEVEL},
+                            inputs=(nid + 4,)),
+                  BrainNode(id=nid + 6, type="complement", inputs=(nid + 5,))]
+        extra[sigma[skills[int(rng.integers(2))]]].append(nid + 6)
+    brain = tuple(replace(n, inputs=n.inputs + tuple(extra[n.id])) if n.id in extra else n
+                  for n in genome.brain)
+    return replace(genome, brain=brain + tuple(nodes))
+
+
+def _eye_directions(rng: np.random.Generator, rotation: np.ndarray, heading: float,
+                    axis: int) -> list[tuple[float, float, float]]:
+    """Root-frame directions of the left and the right eye (module docstring)."""
+    if axis == 1:
+        # the axle's two ends; the left eye is the end on the heading's left
+        y = rotation[:, 1]
+        s = 1.0 if math.cos(heading) * y[1] - math.sin(heading) * y[0] >= 0.0 else -1.0
+        return [(0.0, s, 0.0), (0.0, -s, 0.0)]
+    side = math.radians(float(rng.uniform(*SIDE_RANGE)))
+    lift = float(rng.uniform(*LIFT_RANGE))
+    out = []
+    for angle in (heading + side, heading - side):
+        world = np.array([math.cos(angle), math.sin(angle), lift])
+        out.append(tuple(float(x) for x in rotation.T @ (world / np.linalg.norm(world))))
+    return out
+
+
+def _new_eye(genome: Genome, direction: tuple[float, float, float],
+             limits: MorphologyLimits) -> tuple[Genome, int | None]:
+    """(genome, node id) with a new photoreceptor on the root facing `direction`."""
+    gene = Photoreceptor(id=genome.next_id(), segment=genome.root, direction=direction)
+    grown = normalize(replace(genome, photoreceptors=genome.photoreceptors + (gene,)),
+                      limits.max_segments)
+    new = [n.id for n in grown.brain if n.type == "photoreceptor" and n.ref is not None
+           and n.ref.gene == gene.id]
+    return (grown, new[0]) if new else (genome, None)
