@@ -79,6 +79,21 @@ def test_the_seed1_fighter_scores_its_recorded_fight_or_flight():
     assert same_figure(ev.fitness, skill["fitness"])
 
 
+
+def test_the_steering_creature_turns_to_held_out_lights_and_holds_them():
+    # TURN TO LIGHT from a steering network (esp.genome.steer): the held-out criterion
+    # is aimed within 5 s and still aimed at the end, on lights training never used.
+    from esp.method.assess import assess_skill
+    from esp.method.control import evaluate_driven
+
+    genome = load_genome(ZOO / "seed2-steer.json")
+    skill = meta("seed2-steer")["skills"]["TURN TO LIGHT"]
+    ev = evaluate_driven(genome, EvalRequest(task=skill["task"], params=skill["params"]),
+                         {"TURN TO LIGHT": 1.0})
+    assert ev.failure is None and same_figure(ev.fitness, skill["fitness"])
+    held = assess_skill(genome, "TURN TO LIGHT", skill["task"], skill["params"], 1)
+    assert held["successes"] >= 10 and held["trials"] == 12
+
 COLLECTED = sorted(p.parent for p in ZOO.glob("*/assess.json"))
 
 
