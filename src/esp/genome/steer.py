@@ -28,8 +28,8 @@ from dataclasses import replace
 import numpy as np
 
 from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
-from esp.genome.sync import normalize
-from esp.genome.types import BrainNode, Genome, Photoreceptor
+from esp.genome.sync import grow_eye
+from esp.genome.types import BrainNode, Genome
 
 SIDE_RANGE = (30.0, 120.0)   # degrees either side of the locomotion heading
 LIFT_RANGE = (0.0, 0.4)      # upward component of an eye's direction, before normalising
@@ -58,7 +58,7 @@ def random_steering_network(rng: np.random.Generator, genome: Genome,
     bare = genome
     eyes = []
     for local in _eye_directions(rng, np.asarray(rotation), heading, axis):
-        genome, eye = _new_eye(genome, local, limits)
+        genome, eye = grow_eye(genome, local, limits.max_segments)
         if eye is None:
             return bare
         eyes.append(eye)
@@ -99,13 +99,3 @@ def _eye_directions(rng: np.random.Generator, rotation: np.ndarray, heading: flo
         out.append(tuple(float(x) for x in rotation.T @ (world / np.linalg.norm(world))))
     return out
 
-
-def _new_eye(genome: Genome, direction: tuple[float, float, float],
-             limits: MorphologyLimits) -> tuple[Genome, int | None]:
-    """(genome, node id) with a new photoreceptor on the root facing `direction`."""
-    gene = Photoreceptor(id=genome.next_id(), segment=genome.root, direction=direction)
-    grown = normalize(replace(genome, photoreceptors=genome.photoreceptors + (gene,)),
-                      limits.max_segments)
-    new = [n.id for n in grown.brain if n.type == "photoreceptor" and n.ref is not None
-           and n.ref.gene == gene.id]
-    return (grown, new[0]) if new else (genome, None)

@@ -22,8 +22,8 @@ import numpy as np
 
 from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
 from esp.genome.random import random_unit
-from esp.genome.sync import normalize
-from esp.genome.types import BrainNode, Genome, Photoreceptor
+from esp.genome.sync import grow_eye
+from esp.genome.types import BrainNode, Genome
 
 LATCH_PROBABILITY = 0.5
 NEW_EYE_PROBABILITY = 0.5
@@ -69,14 +69,9 @@ def _an_eye(rng: np.random.Generator, genome: Genome, limits: MorphologyLimits,
     eyes = [n.id for n in genome.brain if n.type == "photoreceptor"]
     room = len(genome.photoreceptors) < limits.max_photoreceptors
     if new_eyes and room and (not eyes or rng.random() < NEW_EYE_PROBABILITY):
-        gene = Photoreceptor(id=genome.next_id(), segment=genome.root,
-                             direction=random_unit(rng))
-        grown = normalize(replace(genome, photoreceptors=genome.photoreceptors + (gene,)),
-                          limits.max_segments)
-        new = [n.id for n in grown.brain if n.type == "photoreceptor" and n.ref is not None
-               and n.ref.gene == gene.id]
-        if new:
-            return grown, new[0]
+        grown, eye = grow_eye(genome, random_unit(rng), limits.max_segments)
+        if eye is not None:
+            return grown, eye
     if not eyes:
         return genome, None
     return genome, int(eyes[int(rng.integers(len(eyes)))])

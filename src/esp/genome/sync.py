@@ -13,7 +13,7 @@ from dataclasses import replace
 
 from esp.brain.nodes import NODE_TYPES
 from esp.genome.expand import DEFAULT_MAX_SEGMENTS, expand
-from esp.genome.types import BrainNode, Genome, Ref
+from esp.genome.types import BrainNode, Genome, Photoreceptor, Ref
 
 SENSOR_TYPES = ("muscle_length", "photoreceptor")
 PHENOTYPE_TYPES = ("muscle", "muscle_length", "photoreceptor")
@@ -125,6 +125,19 @@ def sync_special_nodes(genome: Genome, max_segments: int = DEFAULT_MAX_SEGMENTS)
 def normalize(genome: Genome, max_segments: int = DEFAULT_MAX_SEGMENTS) -> Genome:
     """collect_garbage, then sync_special_nodes."""
     return sync_special_nodes(collect_garbage(genome), max_segments)
+
+
+def grow_eye(genome: Genome, direction, max_segments: int = DEFAULT_MAX_SEGMENTS
+             ) -> tuple[Genome, int | None]:
+    """(genome with a new photoreceptor on the root facing `direction`, the id of its
+    brain node); (genome unchanged, None) if the root expresses no receptor for it."""
+    gene = Photoreceptor(id=genome.next_id(), segment=genome.root,
+                         direction=tuple(float(x) for x in direction))
+    grown = normalize(replace(genome, photoreceptors=genome.photoreceptors + (gene,)),
+                      max_segments)
+    new = [n.id for n in grown.brain if n.type == "photoreceptor" and n.ref is not None
+           and n.ref.gene == gene.id]
+    return (grown, new[0]) if new else (genome, None)
 
 
 def in_sync(genome: Genome, max_segments: int = DEFAULT_MAX_SEGMENTS) -> bool:
