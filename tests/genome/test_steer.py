@@ -7,16 +7,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from wiring import new_eyes, sigma_id, sigma_outputs
 
-from esp.brain.compile import compile_brain
-from esp.brain.reference import ReferenceBrain
 from esp.evolve.population import Variation, built_frame, initial_population
 from esp.evolve.settings import EvolutionSettings
 from esp.genome.codec import genome_to_dict, load_genome, validate
 from esp.genome.limits import DEFAULT_LIMITS
 from esp.genome.mutate import Permissions
 from esp.genome.steer import random_steering_network
-from esp.genome.sync import phenotype_refs
 from esp.tasks.evaluate import EvalRequest, evaluate_genome
 
 ZOO = Path(__file__).parents[2] / "zoo"
@@ -30,26 +28,8 @@ def _steered(genome, seed):
     return random_steering_network(np.random.default_rng(seed), genome, TURNS, frame), frame
 
 
-def _sigma(genome, name):
-    return next(k.sigma for k in genome.skills if k.name == name)
-
-
-def _new_eyes(before, after):
-    old = {p.id for p in before.photoreceptors}
-    return [p for p in after.photoreceptors if p.id not in old]  # left eye first
-
-
 def _sigmas(genome, eyes, readings):
-    """LEFT TURN's and RIGHT TURN's sigma outputs after a few brain steps with the two
-    new eyes reading `readings` (left, right) and every other eye 0."""
-    muscles, receptors = phenotype_refs(genome)
-    spec = compile_brain(genome, muscles, receptors)
-    brain = ReferenceBrain(spec, 0.005)
-    value = {eyes[0].id: readings[0], eyes[1].id: readings[1]}
-    signals = [value.get(r.gene, 0.0) for r in receptors]
-    for step in range(6):  # each node but the sigma nodes takes one brain step
-        out = brain.step(step, [0.5] * len(muscles), signals)
-    return tuple(out[spec.row(_sigma(genome, name))] for name in TURNS)
+    return sigma_outputs(genome, eyes, readings, TURNS)
 
 
 @pytest.mark.parametrize("seed", range(6))
@@ -57,7 +37,7 @@ def test_two_mirrored_eyes_on_the_root_and_only_the_turns_rewired(seed):
     steered, (rotation, heading, _) = _steered(WALKER, seed)
     validate(steered)
     assert steered.skills == WALKER.skills and steered.muscles == WALKER.muscles
-    eyes = _new_eyes(WALKER, steered)
+    eyes = new_eyes(WALKER, steered)
     assert len(eyes) == 2 and all(p.segment == WALKER.root for p in eyes)
     world = [rotation @ np.asarray(p.direction) for p in eyes]
     angles = [math.atan2(w[1], w[0]) - heading for w in world]
@@ -66,7 +46,7 @@ def test_two_mirrored_eyes_on_the_root_and_only_the_turns_rewired(seed):
         pytest.approx(world[1][2])
     old = {n.id: n for n in WALKER.brain}
     changed = sorted(n.id for n in steered.brain if n.id in old and n != old[n.id])
-    assert changed == sorted(_sigma(WALKER, s) for s in TURNS)
+    assert changed == sorted(sigma_id(WALKER, s) for s in TURNS)
     assert random_steering_network(np.random.default_rng(seed), WALKER, TURNS,
                                    built_frame(WALKER, DEFAULT_LIMITS)) == steered
 
@@ -74,7 +54,7 @@ def test_two_mirrored_eyes_on_the_root_and_only_the_turns_rewired(seed):
 @pytest.mark.parametrize("seed", range(8))
 def test_the_brighter_side_turns_one_way_the_other_the_other_way_level_stops(seed):
     steered, _ = _steered(WALKER, seed)
-    eyes = _new_eyes(WALKER, steered)
+    eyes = new_eyes(WALKER, steered)
     left = _sigmas(steered, eyes, (0.6, 0.2))
     right = _sigmas(steered, eyes, (0.2, 0.6))
     assert sorted(left) == [0.0, 1.0] and right == left[::-1]
@@ -88,7 +68,7 @@ def test_the_brighter_side_turns_one_way_the_other_the_other_way_level_stops(see
 def test_a_roller_gets_its_eyes_on_the_axle_ends():
     steered, (rotation, heading, axis) = _steered(ROLLER, 0)
     assert axis == 1
-    eyes = _new_eyes(ROLLER, steered)
+    eyes = new_eyes(ROLLER, steered)
     assert [tuple(p.direction) for p in eyes] in ([(0.0, 1.0, 0.0), (0.0, -1.0, 0.0)],
                                                     [(0.0, -1.0, 0.0), (0.0, 1.0, 0.0)])
     w = rotation @ np.asarray(eyes[0].direction)  # the left eye is on the heading's left
@@ -108,7 +88,7 @@ def test_a_network_steering_towards_the_light_turns_the_creature_to_it():
     scores = []
     for seed in range(12):
         steered, _ = _steered(WALKER, seed)
-        eyes = _new_eyes(WALKER, steered)
+        eyes = new_eyes(WALKER, steered)
         if _sigmas(steered, eyes, (0.6, 0.2))[0] == 1.0:
             scores.append(evaluate_genome(steered, request).fitness)
         if len(scores) == 2:

@@ -17,7 +17,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from esp.evolve.selection import elite_indices, select
-from esp.evolve.settings import EvolutionSettings
+from esp.evolve.settings import SEEDED_NETWORKS, EvolutionSettings
+from esp.genome.approach import random_approach_network
 from esp.genome.codec import genome_from_dict, genome_to_dict
 from esp.genome.crossover import crossover, graft
 from esp.genome.limits import MorphologyLimits
@@ -32,8 +33,8 @@ PURPOSE_BREED = 1
 PURPOSE_EVAL = 2
 PURPOSE_VALIDATE = 3
 
-ORIGINS = ("random", "seed", "fresh", "switch", "steer", "elite", "mutation", "crossover",
-           "graft")
+ORIGINS = ("random", "seed", "fresh", "switch", "steer", "approach", "elite", "mutation",
+           "crossover", "graft")
 
 
 def rng_for(seed: int, generation: int, index: int, purpose: int) -> np.random.Generator:
@@ -119,6 +120,14 @@ class Variation:
                                     built_frame(g, self.limits), limits=self.limits)
         return _plain(genome_to_dict(g))
 
+    def approach(self, genome: dict, rng: np.random.Generator) -> dict:
+        """The genome with a random approach network between the two skills the stage
+        uses (the first steers, the second walks)."""
+        g = _decode(genome)
+        g = random_approach_network(rng, g, tuple(self.permissions.uses),
+                                    built_frame(g, self.limits), limits=self.limits)
+        return _plain(genome_to_dict(g))
+
     def mutate(self, genome: dict, rng: np.random.Generator) -> dict:
         g = mutate(_decode(genome), rng, rates=self.rates, permissions=self.permissions,
                    limits=self.limits)
@@ -171,46 +180,50 @@ def _plain(doc: dict) -> dict:
     return json.loads(json.dumps(doc, sort_keys=True))
 
 
+# Each EvolutionSettings.SEEDED_NETWORKS share: (origin, Variation method, Variation
+# property saying whether the stage can use it; None: every stage can).
+_NETWORK_KINDS = {"fresh_networks": ("fresh", "fresh", None),
+                  "switch_networks": ("switch", "switch", "can_switch"),
+                  "steering_networks": ("steer", "steer", "can_steer"),
+                  "approach_networks": ("approach", "approach", "can_steer")}
+
+
 def initial_population(settings: EvolutionSettings, variation: Variation,
                        seeds: Sequence[dict] | None = None) -> list[Individual]:
     """Generation 0: random genomes (`population * initial_factor` of them: most random
     creatures cannot move at all, so a wider first draw gives selection more to start
     from), or the given seed genomes followed by mutants of them (seed i % len(seeds))
-    up to the population size, the last `fresh_networks` of those instead the seed with
+    up to the population size, with shares of those instead a seed given a ready-made
+    network, laid out from the end in SEEDED_NETWORKS order: the last `fresh_networks`
     a random network of new nodes (Variation.fresh), the `switch_networks` before them
-    the seed with a random switch between its two used skills (Variation.switch; mutants
-    in a stage that does not use two), the `steering_networks` before those the seed
-    with a random steering network between them (Variation.steer; mutants in a stage
-    that does not use two or may not grow eyes)."""
+    a random switch between its two used skills (Variation.switch), the
+    `steering_networks` before those a random steering network between them
+    (Variation.steer), the `approach_networks` before those a random approach network
+    (Variation.approach). In a stage that cannot use a kind (it does not use two
+    skills, or may not grow eyes) those places hold mutants."""
     out: list[Individual] = []
     size = settings.population if seeds else settings.population * settings.initial_factor
     grown = size - len(seeds or ())
-    fresh_from = size - round(settings.fresh_networks * grown)
-    switch_from = fresh_from - round(settings.switch_networks * grown)
-    steer_from = switch_from - round(settings.steering_networks * grown)
+    starts, end = [], size
+    for name in SEEDED_NETWORKS:
+        end -= round(getattr(settings, name) * grown)
+        starts.append((end, name))
     for index in range(size):
         rng = rng_for(settings.seed, 0, index, PURPOSE_INIT)
         if not seeds:
             out.append(Individual(genome=variation.random(rng), origin="random"))
-        elif index < len(seeds):
+            continue
+        if index < len(seeds):
             out.append(Individual(genome=_plain(seeds[index]), origin="seed",
                                   parents=(index,)))
-        elif index >= fresh_from:
-            k = index % len(seeds)
-            out.append(Individual(genome=variation.fresh(_plain(seeds[k]), rng),
-                                  origin="fresh", parents=(k,)))
-        elif index >= switch_from and variation.can_switch:
-            k = index % len(seeds)
-            out.append(Individual(genome=variation.switch(_plain(seeds[k]), rng),
-                                  origin="switch", parents=(k,)))
-        elif index >= steer_from and variation.can_steer:
-            k = index % len(seeds)
-            out.append(Individual(genome=variation.steer(_plain(seeds[k]), rng),
-                                  origin="steer", parents=(k,)))
-        else:
-            k = index % len(seeds)
-            out.append(Individual(genome=variation.mutate(_plain(seeds[k]), rng),
-                                  origin="mutation", parents=(k,)))
+            continue
+        k = index % len(seeds)
+        kind = next((name for start, name in starts if index >= start), None)
+        origin, method, usable = _NETWORK_KINDS[kind] if kind else ("mutation", "mutate", None)
+        if usable is not None and not getattr(variation, usable):
+            origin, method = "mutation", "mutate"
+        genome = getattr(variation, method)(_plain(seeds[k]), rng)
+        out.append(Individual(genome=genome, origin=origin, parents=(k,)))
     return out
 
 

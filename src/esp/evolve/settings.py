@@ -21,6 +21,10 @@ SELECTIONS = ("rank", "proportional")
 EXECUTORS = ("process", "serial", "ray")
 # Options that decide only where and how fast evaluations run, never the results: a run
 # may be resumed with other values.
+# Shares of a seeded generation 0 given a ready-made network instead of a mutation, in
+# the order they are laid out from the end of the generation (esp.evolve.population).
+SEEDED_NETWORKS = ("fresh_networks", "switch_networks", "steering_networks",
+                   "approach_networks")
 RUNTIME_ONLY = frozenset({"workers", "executor", "address"})
 
 
@@ -68,6 +72,12 @@ class EvolutionSettings:
         "and may grow eyes, the fraction that is a seed given a random steering network "
         "between them (two mirrored eyes, each side's brighter reading over a threshold "
         "into one skill; esp.genome.steer) instead of a mutant of it", cli=True)
+    approach_networks: float = _opt(
+        0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills "
+        "and may grow eyes, the fraction that is a seed given a random approach network "
+        "(two mirrored eyes; the first skill runs while the light is off to one side or "
+        "out of sight, the second otherwise; esp.genome.approach) instead of a mutant of "
+        "it", cli=True)
     vary_angle: float = _opt(
         0.0, "degrees: every generation turns each training scene's lights and targets "
         "about the creature's start by its own angle drawn from [-this, +this], the same "
@@ -301,13 +311,13 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("selection", f"must be one of {', '.join(SELECTIONS)}, got {s.selection!r}")
     if not 1 <= s.initial_factor <= 100:
         bad("initial_factor", f"must be in [1, 100], got {s.initial_factor}")
-    if not 0.0 <= s.fresh_networks <= 1.0:
-        bad("fresh_networks", f"must be in [0, 1], got {s.fresh_networks}")
-    if not 0.0 <= s.switch_networks <= 1.0 - s.fresh_networks:
-        bad("switch_networks", f"must be in [0, 1 - fresh_networks], got {s.switch_networks}")
-    if not 0.0 <= s.steering_networks <= 1.0 - s.fresh_networks - s.switch_networks:
-        bad("steering_networks", "must be in [0, 1 - fresh_networks - switch_networks], "
-            f"got {s.steering_networks}")
+    taken = 0.0
+    for name in SEEDED_NETWORKS:
+        share = getattr(s, name)
+        if not 0.0 <= share <= 1.0 - taken:
+            others = " - ".join(("1",) + SEEDED_NETWORKS[:SEEDED_NETWORKS.index(name)])
+            bad(name, f"must be in [0, {others}], got {share}")
+        taken += share
     if s.stall_generations < 0:
         bad("stall_generations", f"must be 0 (never) or more, got {s.stall_generations}")
     if s.stall_generations and any(s.variation):

@@ -57,7 +57,7 @@ def random_steering_network(rng: np.random.Generator, genome: Genome,
     rotation, heading, axis = frame
     bare = genome
     eyes = []
-    for local in _eye_directions(rng, np.asarray(rotation), heading, axis):
+    for local in eye_directions(rng, np.asarray(rotation), heading, axis):
         genome, eye = grow_eye(genome, local, limits.max_segments)
         if eye is None:
             return bare
@@ -83,15 +83,18 @@ def random_steering_network(rng: np.random.Generator, genome: Genome,
     return replace(genome, brain=brain + tuple(nodes))
 
 
-def _eye_directions(rng: np.random.Generator, rotation: np.ndarray, heading: float,
-                    axis: int) -> list[tuple[float, float, float]]:
-    """Root-frame directions of the left and the right eye (module docstring)."""
+def eye_directions(rng: np.random.Generator, rotation: np.ndarray, heading: float,
+                   axis: int, sides: tuple[float, float] = SIDE_RANGE
+                   ) -> list[tuple[float, float, float]]:
+    """Root-frame directions of the left and the right eye of a mirrored pair, `sides`
+    degrees either side of the heading (module docstring); the approach networks' eyes
+    too (esp.genome.approach)."""
     if axis == 1:
         # the axle's two ends; the left eye is the end on the heading's left
         y = rotation[:, 1]
         s = 1.0 if math.cos(heading) * y[1] - math.sin(heading) * y[0] >= 0.0 else -1.0
         return [(0.0, s, 0.0), (0.0, -s, 0.0)]
-    side = math.radians(float(rng.uniform(*SIDE_RANGE)))
+    side = math.radians(float(rng.uniform(*sides)))
     lift = float(rng.uniform(*LIFT_RANGE))
     out = []
     for angle in (heading + side, heading - side):
