@@ -17,6 +17,7 @@ from esp.genome.approach import random_approach_network
 from esp.genome.codec import genome_to_dict, load_genome, validate
 from esp.genome.limits import DEFAULT_LIMITS
 from esp.genome.mutate import Permissions
+from esp.genome.steer import eye_directions
 from esp.method.control import evaluate_driven
 from esp.method.encapsulate import encapsulate
 from esp.tasks.evaluate import EvalRequest
@@ -99,21 +100,16 @@ def test_an_approach_network_walks_to_the_light_where_both_skills_at_once_do_not
             break
     assert grown is not None
     eyes = new_eyes(STEERER, grown)
-    aimed = {p.id: replace(p, direction=d) for p, d in zip(eyes, _eyes_at(30.0, frame))}
+    rotation, heading, axis = frame
+    at_30 = eye_directions(np.random.default_rng(0), np.asarray(rotation), heading, axis,
+                           (30.0, 30.0))
+    aimed = {p.id: replace(p, direction=d) for p, d in zip(eyes, at_30, strict=True)}
     grown = replace(grown, photoreceptors=tuple(aimed.get(p.id, p)
                                                 for p in grown.photoreceptors))
     together = evaluate_driven(STEERER, request, {s: 1.0 for s in USES}).fitness
     moving = evaluate_driven(encapsulate(grown, "MOVE TO LIGHT"), request,
                              {"MOVE TO LIGHT": 1.0}).fitness
     assert moving > together + 0.3
-
-
-def _eyes_at(side, frame):
-    rng = np.random.default_rng(0)
-    rotation, heading, axis = frame
-    from esp.genome.steer import eye_directions
-
-    return eye_directions(rng, np.asarray(rotation), heading, axis, (side, side))
 
 
 def test_approach_networks_take_their_share_of_generation_zero():
