@@ -56,6 +56,8 @@ def test_round_trip_through_dict_is_exact():
     ("fresh_networks = 0.6\nswitch_networks = 0.6", "switch_networks", "1 - fresh_networks"),
     ("switch_networks = 0.5\nsteering_networks = 0.6", "steering_networks",
      "1 - fresh_networks - switch_networks"),
+    ("steering_side_min = 130.0\nsteering_side_max = 100.0", "steering_side_min",
+     "0 < min <= max < 180"),
     ("steering_networks = 0.5\napproach_networks = 0.6", "approach_networks",
      "1 - fresh_networks - switch_networks - steering_networks"),
     ("target_fitness = nan", "target_fitness", "finite"),

@@ -11,7 +11,7 @@ from wiring import new_eyes, sigma_id, sigma_outputs
 
 from esp.evolve.population import Variation, built_frame, initial_population
 from esp.evolve.settings import EvolutionSettings
-from esp.genome.codec import genome_to_dict, load_genome, validate
+from esp.genome.codec import genome_from_dict, genome_to_dict, load_genome, validate
 from esp.genome.limits import DEFAULT_LIMITS
 from esp.genome.mutate import Permissions
 from esp.genome.steer import random_steering_network
@@ -111,3 +111,37 @@ def test_steering_networks_take_their_share_of_generation_zero():
     origins = [i.origin for i in initial_population(settings, Variation(permissions=blind),
                                                     [seed])]
     assert origins == ["seed"] + ["mutation"] * 7 + ["switch"] + ["fresh"] * 2
+
+
+@pytest.mark.parametrize("sides", [(100.0, 160.0), (140.0, 140.0)])
+def test_steering_eyes_can_look_behind(sides):
+    # TURN FROM LIGHT holds a light straight behind only with eyes that see it there
+    frame = built_frame(WALKER, DEFAULT_LIMITS)
+    rotation, heading, _ = frame
+    for seed in range(4):
+        steered = random_steering_network(np.random.default_rng(seed), WALKER, TURNS, frame,
+                                          sides=sides)
+        left, right = (rotation @ np.asarray(p.direction)
+                       for p in new_eyes(WALKER, steered))
+        side = math.degrees(math.remainder(math.atan2(left[1], left[0]) - heading, math.tau))
+        assert sides[0] - 1e-6 <= side <= sides[1] + 1e-6
+        other = math.degrees(math.remainder(math.atan2(right[1], right[0]) - heading,
+                                            math.tau))
+        assert other == pytest.approx(-side)
+
+
+def test_the_stage_settings_choose_where_steering_eyes_look():
+    seed = genome_to_dict(WALKER)
+    settings = EvolutionSettings(population=4, steering_networks=0.75,
+                                 steering_side_min=150.0, steering_side_max=150.0)
+    eyes = Permissions(body=False, muscles=False, photoreceptors=True, uses=TURNS)
+    variation = Variation(permissions=eyes).with_settings(settings)
+    rotation, heading, _ = built_frame(WALKER, DEFAULT_LIMITS)
+    steered = [i for i in initial_population(settings, variation, [seed])
+               if i.origin == "steer"]
+    assert len(steered) == 2
+    for individual in steered:
+        grown = genome_from_dict(individual.genome, "<test>")
+        w = rotation @ np.asarray(new_eyes(WALKER, grown)[0].direction)
+        assert abs(math.degrees(math.remainder(math.atan2(w[1], w[0]) - heading,
+                                               math.tau))) == pytest.approx(150.0)

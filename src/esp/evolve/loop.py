@@ -89,7 +89,7 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
       `evolve` with the same arguments continues it).
     on_generation: called with each new generation's statistics (progress display).
     """
-    variation = replace(variation or Variation(), rates=settings.mutation)
+    variation = (variation or Variation()).with_settings(settings)
     request_seed = eval_seed(settings.seed)
     stage_id = store.stage(stage, settings_to_dict(settings)) if store else None
     if store is not None:

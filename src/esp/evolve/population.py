@@ -24,6 +24,7 @@ from esp.genome.crossover import crossover, graft
 from esp.genome.limits import MorphologyLimits
 from esp.genome.mutate import MutationRates, Permissions, mutate
 from esp.genome.random import random_genome, random_skill_network
+from esp.genome.steer import SIDE_RANGE as STEERING_SIDES
 from esp.genome.steer import random_steering_network
 from esp.genome.switch import random_switch_network
 
@@ -85,6 +86,13 @@ class Variation:
     rates: MutationRates = field(default_factory=MutationRates)
     permissions: Permissions = field(default_factory=Permissions)
     limits: MorphologyLimits = field(default_factory=MorphologyLimits)
+    steering_sides: tuple[float, float] = STEERING_SIDES  # degrees, for Variation.steer
+
+    def with_settings(self, settings: EvolutionSettings) -> Variation:
+        """These operators with a stage's mutation rates and steering eye sides."""
+        return replace(self, rates=settings.mutation,
+                       steering_sides=(settings.steering_side_min,
+                                       settings.steering_side_max))
 
     def random(self, rng: np.random.Generator) -> dict:
         return _plain(genome_to_dict(random_genome(rng, limits=self.limits)))
@@ -117,7 +125,8 @@ class Variation:
         uses."""
         g = _decode(genome)
         g = random_steering_network(rng, g, tuple(self.permissions.uses),
-                                    built_frame(g, self.limits), limits=self.limits)
+                                    built_frame(g, self.limits), limits=self.limits,
+                                    sides=self.steering_sides)
         return _plain(genome_to_dict(g))
 
     def approach(self, genome: dict, rng: np.random.Generator) -> dict:

@@ -19,12 +19,12 @@ from esp.genome.mutate import MutationRates
 
 SELECTIONS = ("rank", "proportional")
 EXECUTORS = ("process", "serial", "ray")
-# Options that decide only where and how fast evaluations run, never the results: a run
-# may be resumed with other values.
 # Shares of a seeded generation 0 given a ready-made network instead of a mutation, in
 # the order they are laid out from the end of the generation (esp.evolve.population).
 SEEDED_NETWORKS = ("fresh_networks", "switch_networks", "steering_networks",
                    "approach_networks")
+# Options that decide only where and how fast evaluations run, never the results: a run
+# may be resumed with other values.
 RUNTIME_ONLY = frozenset({"workers", "executor", "address"})
 
 
@@ -72,6 +72,11 @@ class EvolutionSettings:
         "and may grow eyes, the fraction that is a seed given a random steering network "
         "between them (two mirrored eyes, each side's brighter reading over a threshold "
         "into one skill; esp.genome.steer) instead of a mutant of it", cli=True)
+    steering_side_min: float = _opt(
+        30.0, "degrees: a steering network's two eyes look at least this far either side "
+        "of the locomotion heading (over 90: behind the creature)", cli=True)
+    steering_side_max: float = _opt(
+        120.0, "degrees: ... and at most this far (drawn between the two)", cli=True)
     approach_networks: float = _opt(
         0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills "
         "and may grow eyes, the fraction that is a seed given a random approach network "
@@ -318,6 +323,9 @@ def _check(s: EvolutionSettings, source: str) -> None:
             others = " - ".join(("1",) + SEEDED_NETWORKS[:SEEDED_NETWORKS.index(name)])
             bad(name, f"must be in [0, {others}], got {share}")
         taken += share
+    if not 0.0 < s.steering_side_min <= s.steering_side_max < 180.0:
+        bad("steering_side_min", "steering_side_min and steering_side_max must satisfy "
+            f"0 < min <= max < 180, got {s.steering_side_min} and {s.steering_side_max}")
     if s.stall_generations < 0:
         bad("stall_generations", f"must be 0 (never) or more, got {s.stall_generations}")
     if s.stall_generations and any(s.variation):

@@ -41,11 +41,13 @@ NODES = 7                    # at most, besides the two eye nodes
 
 def random_steering_network(rng: np.random.Generator, genome: Genome,
                             skills: tuple[str, str], frame: tuple[np.ndarray, float, int],
-                            limits: MorphologyLimits = DEFAULT_LIMITS) -> Genome:
+                            limits: MorphologyLimits = DEFAULT_LIMITS,
+                            sides: tuple[float, float] = SIDE_RANGE) -> Genome:
     """The creature with a steering network between two learned skills (module
     docstring). `frame`: the built pose's root rotation matrix (root to world), the
     world angle of the locomotion heading (rad) and the locomotion axis; the eyes are
-    placed from it. A creature that rolls about its y axis (axis 1) spins its root's
+    placed from it, `sides` degrees (drawn between the two) either side of the
+    heading. A creature that rolls about its y axis (axis 1) spins its root's
     other axes, so its eyes go on the axle's two ends, the only directions that keep
     their heading. The creature unchanged if it lacks a skill or has no room for two
     eyes and the nodes."""
@@ -57,7 +59,7 @@ def random_steering_network(rng: np.random.Generator, genome: Genome,
     rotation, heading, axis = frame
     bare = genome
     eyes = []
-    for local in eye_directions(rng, np.asarray(rotation), heading, axis):
+    for local in eye_directions(rng, np.asarray(rotation), heading, axis, sides):
         genome, eye = grow_eye(genome, local, limits.max_segments)
         if eye is None:
             return bare
