@@ -80,19 +80,28 @@ def test_the_seed1_fighter_scores_its_recorded_fight_or_flight():
 
 
 
-def test_the_steering_creature_turns_to_held_out_lights_and_holds_them():
-    # TURN TO LIGHT from a steering network (esp.genome.steer): the held-out criterion
-    # is aimed within 5 s and still aimed at the end, on lights training never used.
+@pytest.mark.parametrize(("name", "skill", "least", "trials"), [
+    # TURN TO LIGHT from a steering network (esp.genome.steer): aimed within 5 s and
+    # still aimed at the end, on lights training never used
+    ("seed2-steer", "TURN TO LIGHT", 10, 12),
+    # MOVE TO LIGHT from an approach network (esp.genome.approach)
+    ("seed2-approach", "MOVE TO LIGHT", 8, 12),
+    # TURN FROM LIGHT from a steering network whose eyes look behind
+    ("seed2-away", "TURN FROM LIGHT", 11, 14),
+])
+def test_a_ready_made_network_creature_scores_as_recorded_and_passes_held_out(
+        name, skill, least, trials):
     from esp.method.assess import assess_skill
     from esp.method.control import evaluate_driven
 
-    genome = load_genome(ZOO / "seed2-steer.json")
-    skill = meta("seed2-steer")["skills"]["TURN TO LIGHT"]
-    ev = evaluate_driven(genome, EvalRequest(task=skill["task"], params=skill["params"]),
-                         {"TURN TO LIGHT": 1.0})
-    assert ev.failure is None and same_figure(ev.fitness, skill["fitness"])
-    held = assess_skill(genome, "TURN TO LIGHT", skill["task"], skill["params"], 1)
-    assert held["successes"] >= 10 and held["trials"] == 12
+    genome = load_genome(ZOO / f"{name}.json")
+    recorded = meta(name)["skills"][skill]
+    ev = evaluate_driven(genome, EvalRequest(task=recorded["task"],
+                                             params=recorded["params"]), {skill: 1.0})
+    assert ev.failure is None and same_figure(ev.fitness, recorded["fitness"])
+    held = assess_skill(genome, skill, recorded["task"], recorded["params"], 1)
+    assert held["successes"] >= least and held["trials"] == trials
+
 
 COLLECTED = sorted(p.parent for p in ZOO.glob("*/assess.json"))
 
