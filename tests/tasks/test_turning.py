@@ -71,3 +71,34 @@ def test_a_body_without_working_muscles_earns_nothing(task, make):
     ev = evaluate_genome(make(), EvalRequest(task=task, params={"duration": 1.5}))
     assert ev.failure is None
     assert ev.fitness == 0.0
+
+
+def test_a_lead_in_walks_each_floor_with_forward_locomotion_before_the_turn():
+    # the turn then starts from wherever FORWARD LOCOMOTION's walk left the body, as it
+    # does when TURN TO LIGHT or MOVE TO LIGHT hands over to it
+    from pathlib import Path
+
+    from esp.genome.codec import load_genome
+    from esp.method.control import drive_nodes
+    from esp.tasks.evaluate import prepare, run_scenario
+
+    genome = load_genome(Path(__file__).parents[2] / "zoo" / "turns.json")
+    params = {"duration": 3.0, "settle": 1.0, "friction_spread": 0.4, "lead_in": 1.0}
+    request = EvalRequest(task="left_turn", params=params)
+    task, parsed, scenarios, built, brain = prepare(genome, request)
+    # the first floor from standing, the last after the whole lead-in
+    assert [s.settle for s in scenarios] == pytest.approx([1.0, 1.5, 2.0])
+    forward = next(k.sigma for k in genome.skills if k.name == "FORWARD LOCOMOTION")
+    assert scenarios[0].settle_drive is None
+    assert all(s.settle_drive[forward] == 1.0 and sum(s.settle_drive.values()) == 1.0
+               for s in scenarios[1:])
+    walked = run_scenario(built, brain, scenarios[2], drive=drive_nodes(genome,
+                                                                       {"LEFT TURN": 1.0}))
+    still = run_scenario(built, brain, prepare(genome, EvalRequest(
+        task="left_turn", params={**params, "lead_in": 0.0}))[2][0],
+        drive=drive_nodes(genome, {"LEFT TURN": 1.0}))
+    length = float(built.plan.body_length)
+    assert math.hypot(*walked.settled_com[:2]) > 0.5 * length   # it walked first
+    assert math.hypot(*still.settled_com[:2]) < 0.2 * length
+    assert evaluate_genome(genome, request, drive=drive_nodes(
+        genome, {"LEFT TURN": 1.0})).failure is None

@@ -26,6 +26,7 @@ from esp.tasks.fight import FightParams, dark_scenario, target_scenario
 from esp.tasks.light import light_scenarios, moving_light
 from esp.tasks.registry import Scenario, get_task
 from esp.tasks.strike import with_lead_in, with_lead_light
+from esp.tasks.turning import with_walk
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -122,6 +123,10 @@ def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
             sc.append(Scenario(name=f"floor friction {friction:g}",
                                scene=Scene(floor_friction=friction),
                                duration=params.duration, settle=params.settle))
+        if task in ("left_turn", "right_turn") and params.lead_in > 0:
+            # each held-out floor again after walks between and beyond training's
+            sc += [with_walk(s, params.lead_in * (k + 0.5) / 2.0)
+                   for k, s in enumerate(list(sc))]
         if task == "strike" and params.lead_in > 0:
             # walks between and beyond training's, then walks as long as ATTACK's approach
             # (lights, with lead_light, between the trained directions)

@@ -32,7 +32,7 @@ scores 0.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -47,7 +47,13 @@ class TurnParams:
     drift_tolerance: centre-of-mass travel, in body lengths, that halves the score.
     friction_spread: s > 0 also trains on floors of friction 1 / (1 + s) and 1 + s
     (esp.tasks.registry.training_frictions); fitness is the mean over the floors.
-    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio."""
+    floors: how many floors with s > 0 (odd, at least 3), spaced in ratio.
+    lead_in: s > 0 first walks floor k of n (k from 0) for lead_in k / (n - 1) s (one
+    floor: lead_in s) with FORWARD LOCOMOTION alone, after `settle`; then the turn takes
+    over from wherever the walk left the body, as it does inside TURN TO LIGHT and MOVE
+    TO LIGHT. Turns learned from standing break there: after a 1 s walk seed 1's LEFT
+    TURN turned 0.1 to 2.8 rad in 10 s where it turned 4.2 to 5.4 from standing, and
+    zoo/turns's turned the wrong way on two floors of three (docs/results.md)."""
 
     duration: float = 10.0
     settle: float = 1.0
@@ -55,6 +61,7 @@ class TurnParams:
     drift_tolerance: float = 0.5
     friction_spread: float = 0.0
     floors: int = 3
+    lead_in: float = 0.0
 
 
 def root_axis(quat: np.ndarray, axis: int) -> np.ndarray:
@@ -132,6 +139,15 @@ def turn_fitness(rotation: float, passive: float, drift: float, duration: float,
     return keep_factor(drift, params.drift_tolerance) * rate / params.max_rate
 
 
+def with_walk(scenario: Scenario, seconds: float) -> Scenario:
+    """`scenario` with `seconds` of FORWARD LOCOMOTION walk after its settle (lead_in);
+    unchanged for none."""
+    if seconds <= 0:
+        return scenario
+    return replace(scenario, name=f"{scenario.name}, walked {seconds:.2f} s",
+                   settle=scenario.settle + seconds, info={**scenario.info, "lead_in": seconds})
+
+
 def keep_factor(drift: float, tolerance: float) -> float:
     """1 / (1 + (drift / tolerance)^2): 1 in place, 1/2 at `tolerance` (same units)."""
     return 1.0 / (1.0 + (drift / max(tolerance, 1e-9)) ** 2)
@@ -143,7 +159,19 @@ class _Turn(Task):
     direction: float = 1.0
 
     def scenarios(self, params: TurnParams, rng: np.random.Generator):
-        return flat_ground(params)
+        floors = flat_ground(params)
+        if params.lead_in <= 0:
+            return floors
+        last = max(1, len(floors) - 1)
+        return [with_walk(s, params.lead_in * (k / last if len(floors) > 1 else 1.0))
+                for k, s in enumerate(floors)]
+
+    def adapt(self, params, scenarios, genome, plan):
+        from esp.tasks.strike import LEAD_SKILL, lead_drive  # strike imports this module
+
+        walk = lead_drive(genome, LEAD_SKILL)
+        return [replace(s, settle_drive=walk) if s.info.get("lead_in") else s
+                for s in scenarios]
 
     def score(self, params: TurnParams, scenario: Scenario, result, built, twins=None):
         rotation = self.direction * measured_rotation(result, scenario.settle)
