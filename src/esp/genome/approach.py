@@ -13,9 +13,9 @@ sees a light (a light behind), the steering skill runs, otherwise the walking sk
 Hand-set on seed 2's TURN TO LIGHT creature (zoo/seed2-steer; docs/results.md), eyes
 at +-30 degrees and a bearing threshold of 0.45 (about 38 degrees off the heading)
 passed 11 and 10 of 12 held-out lights, where three evolved MOVE TO LIGHT runs on the
-same creature passed 3 to 6; eyes at +-60 and thresholds giving the same angle passed
-5 to 7, and thresholds for 27 degrees or 46 degrees 7 to 9. So the eyes look ahead, and
-the creature walks on while the light is well inside its view.
+same creature passed 3 to 6; eyes at +-60 passed at most 7 (thresholds up to 0.9,
+about 27 degrees), and at +-30 thresholds for 27 or 46 degrees 7 to 9. So the eyes look
+ahead, and the creature walks on while the light is well inside its view.
 EvolutionSettings.approach_networks puts such guesses into generation 0.
 """
 
