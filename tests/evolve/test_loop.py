@@ -305,3 +305,28 @@ def test_a_stage_recorded_before_a_setting_existed_continues_with_its_default(tm
         with pytest.raises(RunError, match="vary_angle"):
             evolve(EvolutionSettings(**{**SETTINGS.__dict__, "vary_angle": 10.0}),
                    executor=SerialExecutor(), store=store)
+
+
+def test_under_variation_a_target_met_on_one_draw_counts_only_once_validated(tmp_path):
+    # a generation's best met its own draw of scenes; the stage ends only when the
+    # champion that draw would crown also meets the target on the validation scenes
+    for seed in range(2, 12):  # a run seed whose generation 0 had a lucky draw
+        settings = EvolutionSettings(**{**VARIED.__dict__, "seed": seed})
+        first = run_into(tmp_path / f"one-{seed}", SerialExecutor(),
+                         EvolutionSettings(**{**settings.__dict__, "generations": 1}),
+                         seeds=[SEEKER])
+        drawn, validated = first.history[0].best, first.champion.fitness
+        if validated < drawn:
+            break
+    assert validated < drawn
+    between = (drawn + validated) / 2
+    result = run_into(tmp_path / "between", SerialExecutor(),
+                      EvolutionSettings(**{**settings.__dict__, "target_fitness": between}),
+                      seeds=[SEEKER])
+    assert len(result.history) > 1  # generation 0's draw alone does not end it
+    assert result.reached_target == (result.champion.fitness >= between)
+    easy = run_into(tmp_path / "easy", SerialExecutor(),
+                    EvolutionSettings(**{**settings.__dict__, "target_fitness": validated}),
+                    seeds=[SEEKER])
+    assert len(easy.history) == 1 and easy.reached_target
+    assert easy.champion.fitness == pytest.approx(validated)

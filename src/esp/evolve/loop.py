@@ -105,8 +105,24 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
             start = last + 1
     prev_params = history[-1].task_params if history else None
 
+    # Under scenario variation a generation's best met one draw of scenes: the target
+    # counts only once the pick that draw crowns (_validated) meets it too. Validations
+    # by generation, so each is run once (and again, identically, on resume).
+    checked: dict[int, tuple[int, float]] = {}
+
+    def validated() -> tuple[int, float]:
+        if len(history) - 1 not in checked:
+            checked[len(history) - 1] = _validated(settings, population, executor,
+                                                   evaluate_fn, history[-1].task_params)
+        return checked[len(history) - 1]
+
+    def target_met() -> bool:
+        if not _reached(settings, history):
+            return False
+        return not any(settings.variation) or validated()[1] >= settings.target_fitness
+
     def done(gen_count: int) -> bool:
-        reached = _reached(settings, history) or _stalled(settings, history)
+        reached = target_met() or _stalled(settings, history)
         return reached or gen_count >= settings.generations
 
     generation = start
@@ -157,13 +173,15 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     finished = done(generation)
     best = elite_indices([p.fitness for p in population], 1)[0]
     champion = population[best]
+    reached = finished and target_met() if any(settings.variation) else \
+        _reached(settings, history)
     if finished and any(settings.validation) and population:
         if store is not None and _finished_before(store, stage_id):
             _, row = store.champion(stage_id, "best")  # validated when the stage finished
             champion = replace(population[row.index], fitness=row.fitness)
         else:
-            best, score = _validated(settings, population, executor, evaluate_fn,
-                                     history[-1].task_params)
+            best, score = validated() if any(settings.variation) else _validated(
+                settings, population, executor, evaluate_fn, history[-1].task_params)
             champion = replace(population[best], fitness=score)
             if store is not None:
                 store.set_champion(stage_id, "best", generation - 1, best, champion.genome,
@@ -172,7 +190,7 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
         store.finish_stage(stage_id)
     return EvolutionResult(champion=champion, champion_generation=generation - 1,
                            population=tuple(population), history=tuple(history),
-                           reached_target=_reached(settings, history), finished=finished)
+                           reached_target=reached, finished=finished)
 
 
 def _validated(settings: EvolutionSettings, population: Sequence[Individual],

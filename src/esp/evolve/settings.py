@@ -115,7 +115,8 @@ class EvolutionSettings:
     address: str | None = _opt(None, "Ray cluster to join, HOST:PORT (executor 'ray'; "
                                "default: RAY_ADDRESS, else a local Ray instance)", cli=True)
     target_fitness: float | None = _opt(
-        None, "stop early once the best fitness reaches this (default: never)", cli=True)
+        None, "stop early once the best fitness reaches this (default: never); under "
+        "scenario variation once the validated champion does too", cli=True)
     stall_generations: int = _opt(
         0, "end the stage early once its best fitness under the final task parameters "
         "has not risen for this many generations (0: never; not with scenario variation); "
