@@ -26,8 +26,7 @@ from dataclasses import replace
 import numpy as np
 
 from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
-from esp.genome.steer import BLIND_LEVEL, eye_directions
-from esp.genome.sync import grow_eye
+from esp.genome.steer import BLIND_LEVEL, grow_mirrored_eyes
 from esp.genome.types import BrainNode, Genome
 
 SIDE_RANGE = (15.0, 60.0)    # degrees either side of the locomotion heading
@@ -42,19 +41,10 @@ def random_approach_network(rng: np.random.Generator, genome: Genome,
     steering skill, the walking skill), `frame` the built pose's (root rotation, heading
     angle, locomotion axis) that places the eyes. The creature unchanged if it lacks a
     skill or has no room for two eyes and the nodes."""
-    sigma = {k.name: k.sigma for k in genome.skills}
-    if not all(name in sigma for name in skills) or \
-            len(genome.brain) + 2 + NODES > limits.max_brain_nodes or \
-            len(genome.photoreceptors) + 2 > limits.max_photoreceptors:
+    genome, eyes = grow_mirrored_eyes(rng, genome, skills, frame, SIDE_RANGE, NODES, limits)
+    if eyes is None:
         return genome
-    rotation, heading, axis = frame
-    bare = genome
-    eyes = []
-    for local in eye_directions(rng, np.asarray(rotation), heading, axis, SIDE_RANGE):
-        genome, eye = grow_eye(genome, local, limits.max_segments)
-        if eye is None:
-            return bare
-        eyes.append(eye)
+    sigma = {k.name: k.sigma for k in genome.skills}
     left, right = eyes
     band = float(rng.uniform(*BEARING_RANGE))
     n = genome.next_id()

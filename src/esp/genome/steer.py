@@ -51,19 +51,10 @@ def random_steering_network(rng: np.random.Generator, genome: Genome,
     other axes, so its eyes go on the axle's two ends, the only directions that keep
     their heading. The creature unchanged if it lacks a skill or has no room for two
     eyes and the nodes."""
-    sigma = {k.name: k.sigma for k in genome.skills}
-    if not all(name in sigma for name in skills) or \
-            len(genome.brain) + 2 + NODES > limits.max_brain_nodes or \
-            len(genome.photoreceptors) + 2 > limits.max_photoreceptors:
+    genome, eyes = grow_mirrored_eyes(rng, genome, skills, frame, sides, NODES, limits)
+    if eyes is None:
         return genome
-    rotation, heading, axis = frame
-    bare = genome
-    eyes = []
-    for local in eye_directions(rng, np.asarray(rotation), heading, axis, sides):
-        genome, eye = grow_eye(genome, local, limits.max_segments)
-        if eye is None:
-            return bare
-        eyes.append(eye)
+    sigma = {k.name: k.sigma for k in genome.skills}
     left, right = eyes
     level = float(rng.uniform(*LEVEL_RANGE))
     nid = genome.next_id()
@@ -83,6 +74,29 @@ def random_steering_network(rng: np.random.Generator, genome: Genome,
     brain = tuple(replace(n, inputs=n.inputs + tuple(extra[n.id])) if n.id in extra else n
                   for n in genome.brain)
     return replace(genome, brain=brain + tuple(nodes))
+
+
+def grow_mirrored_eyes(rng: np.random.Generator, genome: Genome, skills: tuple[str, str],
+                       frame: tuple[np.ndarray, float, int], sides: tuple[float, float],
+                       nodes: int, limits: MorphologyLimits
+                       ) -> tuple[Genome, tuple[int, int] | None]:
+    """(genome with a mirrored pair of new eyes on the root, their brain node ids (left,
+    right)) for a network of `nodes` more nodes between two learned `skills`; (genome
+    unchanged, None) if it lacks a skill, has no room for the eyes and the nodes, or
+    its root expresses no eye. The steering and the approach networks start so."""
+    learned = {k.name for k in genome.skills}
+    if not all(name in learned for name in skills) or \
+            len(genome.brain) + 2 + nodes > limits.max_brain_nodes or \
+            len(genome.photoreceptors) + 2 > limits.max_photoreceptors:
+        return genome, None
+    rotation, heading, axis = frame
+    grown, eyes = genome, []
+    for local in eye_directions(rng, np.asarray(rotation), heading, axis, sides):
+        grown, eye = grow_eye(grown, local, limits.max_segments)
+        if eye is None:
+            return genome, None
+        eyes.append(eye)
+    return grown, (eyes[0], eyes[1])
 
 
 def eye_directions(rng: np.random.Generator, rotation: np.ndarray, heading: float,
