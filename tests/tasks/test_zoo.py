@@ -88,6 +88,7 @@ def test_the_seed1_fighter_scores_its_recorded_fight_or_flight():
     ("seed2-approach", "MOVE TO LIGHT", 8, 12),
     # TURN FROM LIGHT from a steering network whose eyes look behind
     ("seed2-away", "TURN FROM LIGHT", 11, 14),
+    ("seed1-away", "TURN FROM LIGHT", 10, 14),
 ])
 def test_a_ready_made_network_creature_scores_as_recorded_and_passes_held_out(
         name, skill, least, trials):
