@@ -173,7 +173,7 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     finished = done(generation)
     best = elite_indices([p.fitness for p in population], 1)[0]
     champion = population[best]
-    reached = finished and target_met() if any(settings.variation) else \
+    reached = (finished and target_met()) if any(settings.variation) else \
         _reached(settings, history)
     if finished and any(settings.validation) and population:
         if store is not None and _finished_before(store, stage_id):

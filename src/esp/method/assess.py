@@ -25,7 +25,7 @@ from esp.tasks.evaluate import EvalRequest
 from esp.tasks.fight import FightParams, dark_scenario, target_scenario
 from esp.tasks.light import light_scenarios, moving_light
 from esp.tasks.registry import Scenario, get_task
-from esp.tasks.strike import with_lead_in, with_lead_light
+from esp.tasks.strike import with_lead_light
 from esp.tasks.turning import with_walk
 
 
@@ -132,9 +132,9 @@ def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
             # (lights, with lead_light, between the trained directions)
             lit = [with_lead_light(s, params, 360.0 * (k + 0.5) / len(sc))
                    for k, s in enumerate(sc)]
-            sc = [with_lead_in(s, params, params.lead_in * (1.0 + (k + 0.5) / len(sc)))
+            sc = [with_walk(s, params.lead_in * (1.0 + (k + 0.5) / len(sc)))
                   for k, s in enumerate(lit)] + [
-                  with_lead_in(s, params, LONG_WALK + 2.0 * k) for k, s in enumerate(lit)]
+                  with_walk(s, LONG_WALK + 2.0 * k) for k, s in enumerate(lit)]
     elif task in ("turn_to_light", "turn_from_light"):
         angles = (20.0, -20.0, 90.0, -90.0, 165.0, -165.0) if task == "turn_to_light" else (
             5.0, -5.0, 45.0, -45.0, 110.0, -110.0, 180.0)

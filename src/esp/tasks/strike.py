@@ -67,7 +67,7 @@ from esp.sim.world import Light, Target
 from esp.tasks.light import locomotion_angle, locomotion_axis, polar, start_heading, turn_scene
 from esp.tasks.locomotion import horizontal_travel
 from esp.tasks.registry import Scenario, Task, body_weight, flat_ground, register_task
-from esp.tasks.turning import keep_factor
+from esp.tasks.turning import keep_factor, with_walk
 
 # The skill a lead-in walks with: the paper syllabus's first, every later skill's gait;
 # with a light to walk to, the skill ATTACK approaches its disc with.
@@ -124,8 +124,8 @@ class Strike(Task):
         floors = flat_ground(params)
         if params.lead_in <= 0:
             return floors
-        return [with_lead_in(with_lead_light(s, params, 360.0 * k / len(floors)), params,
-                             params.lead_in * (1.0 + k / len(floors)))
+        return [with_walk(with_lead_light(s, params, 360.0 * k / len(floors)),
+                          params.lead_in * (1.0 + k / len(floors)))
                 for k, s in enumerate(floors)]
 
     def adapt(self, params, scenarios, genome, plan):
@@ -156,12 +156,6 @@ class Strike(Task):
                          "weakest_blow_body_weights": strike,
                          "blows_body_weights": [float(p) for p in peaks],
                          "passive_body_weights": passive, "gait_body_weights": gait}
-
-
-def with_lead_in(scenario: Scenario, params: StrikeParams, seconds: float) -> Scenario:
-    """`scenario` with `seconds` of walking after its settle (lead_in)."""
-    return replace(scenario, name=f"{scenario.name}, walked {seconds:.2f} s",
-                   settle=params.settle + seconds, info={**scenario.info, "lead_in": seconds})
 
 
 def with_lead_light(scenario: Scenario, params: StrikeParams, angle: float) -> Scenario:

@@ -51,8 +51,8 @@ class TurnParams:
     lead_in: s > 0 first walks floor k of n (k from 0) for lead_in k / (n - 1) s (one
     floor: lead_in s) with FORWARD LOCOMOTION alone, after `settle`; then the turn takes
     over from wherever the walk left the body, as it does inside TURN TO LIGHT and MOVE
-    TO LIGHT. Turns learned from standing break there: after a 1 s walk seed 1's LEFT
-    TURN turned 0.1 to 2.8 rad in 10 s where it turned 4.2 to 5.4 from standing, and
+    TO LIGHT. Turns learned from standing break there: after walks of 1 to 1.7 s seed 1's
+    LEFT TURN turned 0.1 to 2.8 rad in 10 s where it turned 4.2 to 5.4 from standing, and
     zoo/turns's turned the wrong way on two floors of three (docs/results.md)."""
 
     duration: float = 10.0
@@ -140,8 +140,8 @@ def turn_fitness(rotation: float, passive: float, drift: float, duration: float,
 
 
 def with_walk(scenario: Scenario, seconds: float) -> Scenario:
-    """`scenario` with `seconds` of FORWARD LOCOMOTION walk after its settle (lead_in);
-    unchanged for none."""
+    """`scenario` with `seconds` of walking after its settle (a lead-in: the task's
+    `adapt` says which skill walks); unchanged for none."""
     if seconds <= 0:
         return scenario
     return replace(scenario, name=f"{scenario.name}, walked {seconds:.2f} s",
