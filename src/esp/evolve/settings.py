@@ -92,7 +92,8 @@ class EvolutionSettings:
         "by its own factor drawn from [1 - this, 1 + this] (esp.tasks.variation)", cli=True)
     vary_lead_in: float = _opt(
         0.0, "seconds: every generation makes each training scene's lead-in walk (STRIKE's "
-        "lead_in) longer by its own draw from [0, this] (esp.tasks.variation)", cli=True)
+        "or a turn's lead_in) longer by its own draw from [0, this] (esp.tasks.variation)",
+        cli=True)
     validate_angle: float = _opt(
         0.0, "degrees: a stage whose scenes are not varied picks its champion the way a "
         "varied stage does, of the last generation's five best the best mean over the "

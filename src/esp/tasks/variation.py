@@ -16,7 +16,10 @@ dark scene) are left as they are. Held-out scenarios are never varied.
 
 Measured (docs/results.md, "Scenario variation"): seed 1's MOVE TO LIGHT reached 35 of 36
 held-out lights varied against 28 of 36 on fixed scenes; TURN TO LIGHT, TURN FROM LIGHT,
-RETREAT and ATTACK did worse varied, so the paper syllabus varies MOVE TO LIGHT only.
+RETREAT and ATTACK did worse varied, so the paper syllabus varies MOVE TO LIGHT's scenes
+only. A scene with a lead-in walk (STRIKE's, a turn's `lead_in`) can instead walk longer
+by its own draw from [0, vary_lead_in] s: the paper syllabus does so for STRIKE and the two
+turns, which otherwise fit the state a few fixed walks leave the gait in.
 """
 
 from __future__ import annotations
