@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from esp.genome.codec import genome_from_dict, genome_to_dict
 from esp.genome.crossover import crossover, graft
 from esp.genome.expand import expand
-from esp.genome.limits import DEFAULT_LIMITS
+from esp.genome.limits import DEFAULT_LIMITS, grown_brain_nodes
 from esp.genome.mutate import MutationRates, Permissions, locked_parts, mutate
 from esp.genome.random import random_genome
 from esp.genome.sync import in_sync
@@ -51,7 +51,7 @@ def assert_valid(g: Genome) -> None:
     assert genome_from_dict(genome_to_dict(g)) == g
     assert len(expand(g, DEFAULT_LIMITS.max_segments)) <= DEFAULT_LIMITS.max_segments
     assert in_sync(g)
-    assert len(g.brain) <= DEFAULT_LIMITS.max_brain_nodes
+    assert grown_brain_nodes(g.brain) <= DEFAULT_LIMITS.max_brain_nodes
 
 
 def assert_locks_kept(before: Genome, after: Genome) -> None:

@@ -15,14 +15,17 @@ from hypothesis import strategies as st
 
 from esp.brain.compile import compile_brain
 from esp.brain.reference import ReferenceBrain
+from esp.errors import InputError
 from esp.genome.codec import validate
 from esp.genome.crossover import crossover, graft
+from esp.genome.limits import DEFAULT_LIMITS, grown_brain_nodes
 from esp.genome.mutate import (
     EYE_PAIR_ELEVATION,
     MutationRates,
     Permissions,
     locked_parts,
     mutate,
+    op_add_node,
 )
 from esp.genome.random import random_genome
 from esp.genome.sync import phenotype_refs
@@ -81,6 +84,22 @@ def test_sigma_at_zero_silences_the_skill(name, make):
     assert not controls_open_loop(after, 200, 3, {after.skills[0].sigma: 0.0}).any()
     # With no input the skill sigma is 0 too: an encapsulated skill waits to be called.
     assert not controls_open_loop(after, 200, 3).any()
+
+
+def test_a_creature_grown_to_the_node_cap_stays_valid_once_encapsulated():
+    # The cap counts the nodes a creature grows, not encapsulation's sigma and gate
+    # nodes: seed 1's FIGHT OR FLIGHT champion grew to it, and its encapsulation (6 nodes
+    # more) could not be saved.
+    grown = mc.with_muscles(11)
+    cap = grown_brain_nodes(grown.brain)
+    limits = dataclasses.replace(DEFAULT_LIMITS, max_brain_nodes=cap)
+    skilled = encapsulate(grown, "SKILL")
+    assert len(skilled.brain) > cap and grown_brain_nodes(skilled.brain) == cap
+    assert validate(skilled, "<encapsulated>", limits) == skilled
+    assert op_add_node(skilled, np.random.default_rng(0), Permissions(), limits) is None
+    smaller = dataclasses.replace(limits, max_brain_nodes=cap - 1)
+    with pytest.raises(InputError, match=f"brain: {cap} nodes .* exceed the limit of {cap - 1}"):
+        validate(grown, "<grown>", smaller)
 
 
 def test_structure_matches_figure_6():

@@ -19,7 +19,7 @@ from typing import Any
 
 from esp.brain.nodes import NODE_TYPES
 from esp.errors import InputError
-from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
+from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits, grown_brain_nodes
 from esp.genome.types import (
     JOINT_TYPES,
     SCHEMA_VERSION,
@@ -294,8 +294,6 @@ _REF_KIND = {"muscle": "muscle", "muscle_length": "muscle", "photoreceptor": "ph
 def _read_brain(r: _Reader, raw_brain, new_id, limits: MorphologyLimits,
                 muscle_ids: set[int], receptor_ids: set[int]) -> list[BrainNode]:
     items = r.array(raw_brain, "brain")
-    if len(items) > limits.max_brain_nodes:
-        r.fail("brain", f"{len(items)} nodes exceed the limit of {limits.max_brain_nodes}")
     nodes, inputs_at = [], []
     refs_seen: dict[tuple, str] = {}
     for i, raw in enumerate(items):
@@ -328,6 +326,10 @@ def _read_brain(r: _Reader, raw_brain, new_id, limits: MorphologyLimits,
             refs_seen[key] = p
         nodes.append(BrainNode(id=nid, type=type_name, params=values, inputs=ins, ref=ref,
                                locked=r.boolean(o.get("locked", False), f"{p}.locked")))
+    grown = grown_brain_nodes(nodes)
+    if grown > limits.max_brain_nodes:
+        r.fail("brain", f"{grown} nodes (not counting encapsulation's sigma and gate nodes) "
+                        f"exceed the limit of {limits.max_brain_nodes}")
     ids = {n.id for n in nodes}
     for n, p in zip(nodes, inputs_at, strict=True):
         for k, x in enumerate(n.inputs):

@@ -29,7 +29,9 @@ class MorphologyLimits:
       must also be non-zero; only its direction matters).
     muscle_strength: maximum muscle spring stiffness at activation 1, N/m.
     max_segments: cap on expressed segment instances (the expansion cap).
-    max_brain_nodes: cap on brain nodes of every kind, special ones included.
+    max_brain_nodes: cap on the brain nodes a creature grows, sensors and effectors
+      included; encapsulation's own sigma and gate nodes do not count
+      (`grown_brain_nodes`), so encapsulating a skill never makes a creature invalid.
     max_muscles: cap on expressed (phenotype) muscles.
     max_photoreceptors: cap on expressed (phenotype) photoreceptors.
     max_inputs: cap on the inputs of one variable-arity (sigma) node.
@@ -51,3 +53,16 @@ class MorphologyLimits:
 
 
 DEFAULT_LIMITS = MorphologyLimits()
+
+# Node types only encapsulation creates (esp.method.encapsulate): a skill's sigma, a
+# muscle's sigma and the gates on a skill's wires. A ten-skill creature carries dozens
+# (seed 1's FIGHT OR FLIGHT champion grew to the 200-node cap, and encapsulating it added
+# 6 more), so they are left out of the cap evolution grows against.
+ENCAPSULATION_NODE_TYPES = frozenset({"sigma", "gate"})
+
+
+def grown_brain_nodes(brain) -> int:
+    """The nodes of `brain` (BrainNodes or their dicts) that count against
+    max_brain_nodes: every node but encapsulation's."""
+    return sum(1 for n in brain
+               if (n["type"] if isinstance(n, dict) else n.type) not in ENCAPSULATION_NODE_TYPES)

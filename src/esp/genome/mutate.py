@@ -21,7 +21,7 @@ import numpy as np
 from esp.brain.nodes import INTERNAL_TYPES, NODE_TYPES
 from esp.errors import EspError
 from esp.genome.codec import validate
-from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
+from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits, grown_brain_nodes
 from esp.genome.random import antagonist_muscles, random_params, random_segment, random_unit
 from esp.genome.sync import normalize, phenotype_refs
 from esp.genome.types import (
@@ -211,7 +211,7 @@ def _read_by_locked(g: Genome) -> set[int]:
 
 
 def op_add_node(g, rng, perms, limits):
-    if len(g.brain) >= limits.max_brain_nodes:
+    if grown_brain_nodes(g.brain) >= limits.max_brain_nodes:
         rng.random()
         return None
     kind = _pick(rng, list(INTERNAL_TYPES))

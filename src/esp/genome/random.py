@@ -19,7 +19,7 @@ import numpy as np
 from esp.brain.nodes import NODE_TYPES
 from esp.errors import ExpressionError
 from esp.genome.expand import expand
-from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
+from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits, grown_brain_nodes
 from esp.genome.sync import SENSOR_TYPES, normalize
 from esp.genome.types import JOINT_TYPES, SHAPES, BrainNode, Genome, Joint, Muscle, Segment
 
@@ -287,7 +287,7 @@ def _random_network(rng: np.random.Generator, brain: list[BrainNode],
                     oscillate: bool) -> tuple[list[BrainNode], dict[int, int]]:
     """New source and processing nodes (ids from `next_id`) and, per muscle node id, the
     node that drives it."""
-    room = limits.max_brain_nodes - len(brain)
+    room = limits.max_brain_nodes - grown_brain_nodes(brain)
     total = min(int(rng.integers(counts[0], counts[1] + 1)), room)
     n_sources = max(1, min(total, int(rng.integers(2, 7))))
     sources = []

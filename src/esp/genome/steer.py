@@ -27,7 +27,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
+from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits, grown_brain_nodes
 from esp.genome.sync import grow_eye
 from esp.genome.types import BrainNode, Genome
 
@@ -86,7 +86,7 @@ def grow_mirrored_eyes(rng: np.random.Generator, genome: Genome, skills: tuple[s
     its root expresses no eye. The steering and the approach networks start so."""
     learned = {k.name for k in genome.skills}
     if not all(name in learned for name in skills) or \
-            len(genome.brain) + 2 + nodes > limits.max_brain_nodes or \
+            grown_brain_nodes(genome.brain) + 2 + nodes > limits.max_brain_nodes or \
             len(genome.photoreceptors) + 2 > limits.max_photoreceptors:
         return genome, None
     rotation, heading, axis = frame

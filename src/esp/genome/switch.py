@@ -20,7 +20,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits
+from esp.genome.limits import DEFAULT_LIMITS, MorphologyLimits, grown_brain_nodes
 from esp.genome.random import random_unit
 from esp.genome.sync import grow_eye
 from esp.genome.types import BrainNode, Genome
@@ -41,7 +41,7 @@ def random_switch_network(rng: np.random.Generator, genome: Genome, skills: tupl
     sigma = {k.name: k.sigma for k in genome.skills}
     # room for an eye node, a threshold, a latch and a complement
     if not all(name in sigma for name in skills) or \
-            len(genome.brain) + 4 > limits.max_brain_nodes:
+            grown_brain_nodes(genome.brain) + 4 > limits.max_brain_nodes:
         return genome
     genome, eye = _an_eye(rng, genome, limits, new_eyes)
     if eye is None:
