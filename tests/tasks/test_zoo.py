@@ -89,6 +89,9 @@ def test_the_seed1_fighter_scores_its_recorded_fight_or_flight():
     # TURN FROM LIGHT from a steering network whose eyes look behind
     ("seed2-away", "TURN FROM LIGHT", 11, 14),
     ("seed1-away", "TURN FROM LIGHT", 10, 14),
+    # turns learned from walks of every length: every held-out floor, after walks too
+    ("seed1-walkturns", "RIGHT TURN", 7, 8),
+    ("seed1-walkturns", "MOVE TO LIGHT", 7, 12),
 ])
 def test_a_ready_made_network_creature_scores_as_recorded_and_passes_held_out(
         name, skill, least, trials):
