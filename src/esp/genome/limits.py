@@ -62,7 +62,6 @@ ENCAPSULATION_NODE_TYPES = frozenset({"sigma", "gate"})
 
 
 def grown_brain_nodes(brain) -> int:
-    """The nodes of `brain` (BrainNodes or their dicts) that count against
-    max_brain_nodes: every node but encapsulation's."""
-    return sum(1 for n in brain
-               if (n["type"] if isinstance(n, dict) else n.type) not in ENCAPSULATION_NODE_TYPES)
+    """The nodes of `brain` (BrainNodes) that count against max_brain_nodes: every node
+    but encapsulation's."""
+    return sum(1 for n in brain if n.type not in ENCAPSULATION_NODE_TYPES)
