@@ -5,6 +5,8 @@ and with the criteria; held-out scenarios are not the training ones; bad input e
 from __future__ import annotations
 
 import json
+import shutil
+import sqlite3
 from pathlib import Path
 
 import pytest
@@ -69,6 +71,44 @@ def test_assess_a_finished_run_prints_a_table_and_writes_matching_json(tiny_run,
     check_consistent(report, printed)
 
 
+def test_a_stage_of_an_unfinished_run_is_assessed_with_the_figures_judged(tiny_run, tmp_path,
+                                                                         capsys):
+    run = tmp_path / "run"
+    shutil.copytree(tiny_run, run)
+    (run / "final.json").unlink()  # as a run still in its later stages leaves it
+    assert main(["assess", str(run)]) == 2
+    assert "has not finished" in capsys.readouterr().err
+    out = tmp_path / "stage.json"
+    assert main(["assess", str(run), "--stage", "FORWARD LOCOMOTION", "--scenarios",
+                 "--json", str(out)]) == 0
+    printed = capsys.readouterr().out
+    report = json.loads(out.read_text())
+    assert report["stage"] == "FORWARD LOCOMOTION"
+    assert [s["skill"] for s in report["skills"]] == ["FORWARD LOCOMOTION"]
+    check_consistent(report, printed)
+    for s in report["skills"]:
+        for r in s["results"]:
+            assert CRITERIA[s["task"]].test(r["figures"]) == r["success"]
+            assert r["scenario"] in printed
+            assert f"body_lengths_per_second {r['figures']['body_lengths_per_second']:.2f}" \
+                in printed
+    with sqlite3.connect(run / "run.db") as db:  # TURN TO LIGHT as while it still runs
+        db.execute("delete from champions where kind = 'encapsulated' and stage_id = "
+                   "(select id from stages where name = 'TURN TO LIGHT')")
+    assert main(["assess", str(run), "--stage", "TURN TO LIGHT"]) == 2
+    assert "learned so far: FORWARD LOCOMOTION" in capsys.readouterr().err
+
+
+def test_only_the_named_skills_are_assessed(tiny_run, tmp_path, capsys):
+    out = tmp_path / "only.json"
+    assert main(["assess", str(tiny_run), "--only", "TURN TO LIGHT", "--json", str(out)]) == 0
+    report = json.loads(out.read_text())
+    assert [s["skill"] for s in report["skills"]] == ["TURN TO LIGHT"]
+    for r in report["skills"][0]["results"]:
+        assert CRITERIA["turn_to_light"].test(r["figures"]) == r["success"]
+    check_consistent(report, capsys.readouterr().out)
+
+
 def test_assess_the_light_seeker_as_a_move_to_light_skill(tmp_path, capsys):
     out = tmp_path / "seeker.json"
     assert main(["assess", str(ZOO / "light_seeker.json"), "--skill",
@@ -110,10 +150,16 @@ def test_held_out_scenarios_are_none_of_the_training_ones(task):
 @pytest.mark.parametrize("argv,words", [
     (["assess", "NOPE.json"], "NOPE.json"),
     (["assess", "SEEKER", "--skill", "seek_light=flying"], "unknown task"),
+    (["assess", "SEEKER", "--stage", "STRIKE"], "not from a genome file"),
+    (["assess", "SEEKER", "--only", "STRIKE"], "has not learned 'STRIKE'"),
+    (["assess", "RUN", "--stage", "FLY"], "no skill 'FLY'"),
+    (["assess", "RUN", "--stage", "STRIKE"], "no skill 'STRIKE'"),
 ])
-def test_bad_assess_input_exits_2_and_writes_nothing(tmp_path, capsys, argv, words):
+def test_bad_assess_input_exits_2_and_writes_nothing(tiny_run, tmp_path, capsys, argv,
+                                                     words):
     out = tmp_path / "r.json"
-    argv = [str(ZOO / "light_seeker.json") if a == "SEEKER" else a for a in argv]
+    named = {"SEEKER": str(ZOO / "light_seeker.json"), "RUN": str(tiny_run)}
+    argv = [named.get(a, a) for a in argv]
     assert main([*argv, "--json", str(out)]) == 2
     assert words in capsys.readouterr().err
     assert not out.exists()

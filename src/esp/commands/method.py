@@ -83,6 +83,12 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
 
     p = sub.add_parser("assess", help="test each learned skill on held-out scenarios")
     p.add_argument("target", type=Path, help="a genome file or a finished syllabus run")
+    p.add_argument("--stage", metavar="SKILL", help="with a syllabus run, finished or not: "
+                   "the creature as it was once it learned SKILL (that stage's champion)")
+    p.add_argument("--only", action="append", default=[], metavar="SKILL",
+                   help="assess only this learned skill (repeatable)")
+    p.add_argument("--scenarios", action="store_true",
+                   help="also print every scenario's score and the figures judged")
     p.add_argument("--json", type=Path, help="also write the report as JSON")
     p.add_argument("--seed", type=int, default=1, help="assessment seed (angle jitter)")
     p.add_argument("--skill", type=_skill_task, action="append", default=[],
@@ -334,18 +340,28 @@ def cmd_assess(args: argparse.Namespace) -> int:
 
     load_plugins(args.plugin)
     if args.target.is_dir():
-        from esp.method.collect import finished_plan
+        from esp.method.collect import finished_plan, run_plan, stage_creature
 
-        plan = finished_plan(args.target)
-        genome = load_genome(args.target / "final.json")
+        if args.stage is not None:
+            plan = run_plan(args.target)
+            genome = stage_creature(args.target, args.stage)
+        else:
+            plan = finished_plan(args.target)
+            genome = load_genome(args.target / "final.json")
         known = {k.name: (k.task, dict(k.params)) for k in plan.syllabus.skills}
+    elif args.stage is not None:
+        raise InputError(str(args.target), "--stage", "a stage is read from a syllabus run's "
+                         "folder, not from a genome file")
     else:
         genome = load_genome(args.target)
         known = paper_tasks()
     known = with_task(known, dict(args.skill))
-    report = assess(genome, known, seed=args.seed, overrides=dict(args.params))
+    report = assess(genome, known, seed=args.seed, overrides=dict(args.params),
+                    only=tuple(args.only))
     report["target"] = str(args.target)
-    print(table(report))
+    if args.stage is not None:
+        report["stage"] = args.stage
+    print(table(report, scenarios=args.scenarios))
     if args.json:
         tmp = args.json.with_name(args.json.name + ".tmp")
         tmp.write_text(json.dumps(report, indent=1, allow_nan=False))

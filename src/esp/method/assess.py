@@ -12,7 +12,7 @@ by a success criterion a person watching would agree with (CRITERIA; docs/assess
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -175,7 +175,8 @@ def assess_skill(genome: Genome, skill: str, task: str, params: Mapping, seed: i
     for figures in ev.details.get("scenarios", []):
         ok = bool(criterion.test(figures)) if criterion and not ev.failure else False
         rows.append({"scenario": figures["scenario"], "score": figures["score"],
-                     "success": ok})
+                     "success": ok, "figures": _plain({k: v for k, v in figures.items()
+                                                       if k not in ("scenario", "score")})})
     if task == "fight_or_flight":
         # success is per direction: the disc run and the stack run both right
         pairs = [rows[k:k + 2] for k in range(0, len(rows), 2)]
@@ -191,23 +192,45 @@ def assess_skill(genome: Genome, skill: str, task: str, params: Mapping, seed: i
             "results": rows}
 
 
+def _plain(value):
+    """A scenario's figures as JSON can hold them: numbers as floats, a non-finite one
+    (a distance never reached) as None."""
+    if isinstance(value, Mapping):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in value]
+    if isinstance(value, (bool, np.bool_)) or value is None or isinstance(value, str):
+        return bool(value) if isinstance(value, np.bool_) else value
+    number = float(value)
+    return number if math.isfinite(number) else None
+
+
 def skill_tasks(genome: Genome, known: Mapping[str, tuple[str, Mapping]]) -> list[tuple]:
     """(skill, task, params) for each learned skill with a known task, learning order."""
     return [(k.name, *known[k.name]) for k in genome.skills if k.name in known]
 
 
 def assess(genome: Genome, known: Mapping[str, tuple[str, Mapping]], *, seed: int = 1,
-           overrides: Mapping | None = None) -> dict:
-    """The held-out report of every learned skill: `known` maps skill name -> (task,
-    params); `overrides` are task parameters applied to every skill (e.g. duration)."""
+           overrides: Mapping | None = None, only: Sequence[str] = ()) -> dict:
+    """The held-out report of every learned skill, or of those named in `only`: `known`
+    maps skill name -> (task, params); `overrides` are task parameters applied to every
+    skill (e.g. duration)."""
     if not genome.skills:
         raise InputError("<genome>", "skills", "the creature has no learned skill to assess")
+    learned = [k.name for k in genome.skills]
+    for name in only:
+        if name not in learned:
+            raise InputError("<argument>", "--only", f"the creature has not learned "
+                             f"{name!r}; it knows {', '.join(learned)}")
     skills = []
     for name, task, params in skill_tasks(genome, known):
+        if only and name not in only:
+            continue
         merged = {**dict(params), **{k: v for k, v in dict(overrides or {}).items()
                                      if k in _param_names(task)}}
         skills.append(assess_skill(genome, name, task, merged, seed))
-    skipped = [k.name for k in genome.skills if k.name not in known]
+    skipped = [k.name for k in genome.skills if k.name not in known
+               and (not only or k.name in only)]
     return {"seed": seed, "skills": skills, "not_assessed": skipped}
 
 
@@ -217,18 +240,44 @@ def _param_names(task: str) -> set[str]:
     return {f.name for f in dataclasses.fields(get_task(task).Params)}
 
 
-def table(report: dict) -> str:
-    """The report as text: one line per skill."""
+def table(report: dict, scenarios: bool = False) -> str:
+    """The report as text: one line per skill, with `scenarios` one more per scenario
+    (its score, + for a success, and the figures the skill's criterion reads)."""
     lines = [f"{'skill':<20} {'task':<16} {'trials':>6} {'success':>8} {'score':>7}  criterion"]
     for s in report["skills"]:
         rate = f"{100 * s['success_rate']:.0f}%"
         lines.append(f"{s['skill']:<20} {s['task']:<16} {s['trials']:>6} {rate:>8} "
                      f"{s['mean_score']:>7.3f}  {s['criterion']}"
                      + (f"  (failed: {s['failure']})" if s["failure"] else ""))
+        if scenarios:
+            lines += [f"    {r['score']:.3f} {'+' if r['success'] else '-'} {r['scenario']}"
+                      + _key_figures(s["task"], r.get("figures", {}))
+                      for r in s["results"]]
     for name in report["not_assessed"]:
         lines.append(f"{name:<20} not assessed: no task is known for this skill "
                      f"(give --skill '{name}=TASK')")
     return "\n".join(lines)
+
+
+# Per task, the figures its success criterion reads (CRITERIA), shown by table(scenarios).
+KEY_FIGURES = {
+    "forward": ("body_lengths_per_second",),
+    "left_turn": ("rotation", "drift_body_lengths"),
+    "right_turn": ("rotation", "drift_body_lengths"),
+    "turn_to_light": ("seconds_to_aim", "final_error_deg"),
+    "turn_from_light": ("seconds_to_aim", "final_error_deg"),
+    "move_to_light": ("closest_body_lengths",),
+    "strike": ("weakest_blow_body_weights", "gait_body_weights", "passive_body_weights"),
+    "attack": ("impact_body_lengths", "impact_level_body_weights"),
+    "retreat": ("final_gain_body_lengths", "destroyed"),
+    "fight_or_flight": ("impact_body_lengths", "final_gain_body_lengths", "destroyed"),
+}
+
+
+def _key_figures(task: str, figures: Mapping) -> str:
+    shown = [(k, figures[k]) for k in KEY_FIGURES.get(task, ()) if k in figures]
+    return "".join(f"  {k} {v:.2f}" if isinstance(v, float) else f"  {k} {v}"
+                   for k, v in shown)
 
 
 def with_task(known: Mapping, extra: Mapping[str, str]) -> dict:

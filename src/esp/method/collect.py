@@ -88,13 +88,50 @@ def _given(plan, i: int) -> dict:
             "chosen": "start creature", "fitness": fitness, "genome": dict(plan.start)}
 
 
-def finished_plan(folder: Path):
-    """The RunPlan of a syllabus run that has written its final creature (RunError or
-    InputError saying what is missing otherwise)."""
+def run_plan(folder: Path):
+    """The RunPlan a syllabus run was started with (RunError if it is not one)."""
     with RunStore.open(folder, write=False) as store:
         if store.kind() != KIND:
             raise RunError(f"{folder}: not a syllabus run")
-        plan = plan_from_dict(store.settings(), str(folder / "run.db"))
+        return plan_from_dict(store.settings(), str(folder / "run.db"))
+
+
+def stage_creature(folder: Path, skill: str):
+    """The creature as a syllabus run, finished or not, had it once it learned `skill`:
+    that stage's encapsulated champion, or the start creature if it came with the skill
+    (InputError naming the run and saying which skills it has learned so far)."""
+    plan = run_plan(folder)
+    specs = {k.name: k for k in plan.syllabus.skills}
+    if skill not in specs:
+        raise InputError(str(folder), "--stage", f"the run's syllabus has no skill {skill!r}; "
+                         f"it has {', '.join(specs)}")
+    given = known_skills(plan)
+    if skill in given:
+        return genome_from_dict(dict(plan.start), f"{folder}: the start creature")
+    with RunStore.open(folder, write=False) as store:
+        rows = {s["name"]: s["id"] for s in store.stages()}
+
+        def champion(spec):
+            for a in range(1, spec.attempts + 1):
+                sid = rows.get(stage_name(spec.name, a))
+                found = store.champion(sid, "encapsulated") if sid is not None else None
+                if found is not None:
+                    return found[1]
+            return None
+
+        row = champion(specs[skill])
+        learned = [n for n, spec in specs.items() if n in given or champion(spec)]
+    if row is None:
+        raise InputError(str(folder), "--stage", f"stage {skill!r} has no encapsulated "
+                         "champion yet (it is running, or not reached); learned so far: "
+                         f"{', '.join(learned) or 'none'}")
+    return genome_from_dict(row.genome, f"{folder}: {skill}'s champion")
+
+
+def finished_plan(folder: Path):
+    """The RunPlan of a syllabus run that has written its final creature (RunError or
+    InputError saying what is missing otherwise)."""
+    plan = run_plan(folder)
     if not (folder / "final.json").exists():
         raise InputError(str(folder), "final.json", "the run has not finished its "
                          "syllabus yet (esp resume it first)")
