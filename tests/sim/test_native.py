@@ -18,7 +18,7 @@ from esp.sim.world import Light, Scene
 
 FIELDS = ("times", "xpos", "xquat", "com", "controls", "muscle_signals", "receptor_signals",
           "outputs", "winners", "light_positions", "floor_force", "floor_total", "floor_mean",
-          "settled_com")
+          "floor_peak", "settled_com")
 
 
 def assert_identical(a, b):

@@ -21,8 +21,8 @@ from esp.sim.rollout import RolloutConfig, impact_window_steps, rollout
 from esp.sim.world import SPIN_RATE, Light, Scene, Target
 
 FIELDS = ("times", "xpos", "xquat", "com", "controls", "receptor_signals", "outputs",
-          "light_positions", "floor_force", "floor_total", "floor_mean", "target_force",
-          "target_touch")
+          "light_positions", "floor_force", "floor_total", "floor_mean", "floor_peak",
+          "target_force", "target_touch")
 
 
 def box(eyes: tuple = ()) -> Genome:
@@ -137,6 +137,14 @@ def test_an_impact_is_the_first_measured_step_whose_averaged_floor_force_reaches
     mean = windowed(res.floor_total, res.timestep)
     assert np.isclose(res.max_floor_force, mean.max())
     assert np.allclose(res.floor_mean, mean)  # record_every 1: every step's average
+    # every step's average belongs to one frame's peak, so frames one step in ten miss none
+    _, sparse = run(g, Scene(), record_every=10, settle=0.0, duration=0.5)
+    assert np.array_equal(sparse.floor_mean, res.floor_mean[::10])
+    every = res.floor_mean
+    assert sparse.floor_peak[0] == every[0]
+    assert np.array_equal(sparse.floor_peak[1:],
+                          [every[k - 9:k + 1].max() for k in range(10, len(every), 10)])
+    assert sparse.floor_peak.max() > sparse.floor_mean.max()  # the landing fell between
     # a one-step contact spike is not an impact: the raw peak is above the averaged one
     assert res.floor_total.max() > res.max_floor_force
     # dropped from 2 cm it lands harder than its weight; measured from the first step

@@ -249,7 +249,7 @@ def test_a_single_blow_is_no_strike_the_weakest_part_counts():
     times = np.arange(0.0, 3.5, 0.05)
     force = np.full_like(times, 10.0)
     force[(times > 0.7) & (times < 0.8)] = 60.0  # one blow, early in the measured period
-    once = SimpleNamespace(times=times, floor_mean=force)
+    once = SimpleNamespace(times=times, floor_peak=force)
     assert part_peaks(once, 0.5, 3).tolist() == [60.0, 10.0, 10.0]
     force[(times > 1.7) & (times < 1.8)] = 50.0
     force[(times > 2.9) & (times < 3.0)] = 55.0

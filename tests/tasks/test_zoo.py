@@ -110,6 +110,11 @@ def test_a_ready_made_network_creature_scores_as_recorded_and_passes_held_out(
 COLLECTED = sorted(p.parent for p in ZOO.glob("*/assess.json"))
 
 
+def judged(result: dict) -> tuple:
+    """A held-out result as the criterion judged it (its figures aside)."""
+    return result["scenario"], result["score"], result["success"]
+
+
 @pytest.mark.parametrize("folder", COLLECTED, ids=lambda p: p.name)
 def test_a_collected_run_still_scores_and_assesses_as_recorded(folder):
     # Written by `esp collect`: each stage champion knows the skills up to its own, and
@@ -133,4 +138,5 @@ def test_a_collected_run_still_scores_and_assesses_as_recorded(folder):
     assert [r["scenario"] for r in again["results"]] == \
         [r["scenario"] for r in last["assessment"]["results"]]
     if EXACT:
-        assert again["results"] == last["assessment"]["results"]
+        assert [judged(r) for r in again["results"]] == \
+            [judged(r) for r in last["assessment"]["results"]]

@@ -194,6 +194,9 @@ class RolloutResult:
     floor_force: np.ndarray  # [F, S] normal force of each segment on the floor, N
     floor_total: np.ndarray  # [F]
     floor_mean: np.ndarray  # [F] floor force averaged over the IMPACT_WINDOW before each frame
+    # [F] the largest such average over the steps since the previous frame: every step's
+    # average belongs to one frame's, so a blow between two frames is not missed
+    floor_peak: np.ndarray
     target_force: np.ndarray  # [F, T] normal force between creature and each target, N
     target_touch: np.ndarray  # [T] first step the creature touched each target, -1 never
     muscle_work: float  # J, summed after settling
@@ -346,6 +349,7 @@ def _result(state: loop_py.LoopState, steps: int, dt: float) -> RolloutResult:
         receptor_signals=r["receptor"][:f], outputs=r["out"][:f], winners=r["winner"][:f],
         light_positions=r["light"][:f], floor_force=r["floor"][:f],
         floor_total=r["floor_total"][:f], floor_mean=r["floor_mean"][:f],
+        floor_peak=r["floor_peak"][:f],
         target_force=r["target"][:f],
         target_touch=state.target_touch[: state.n_targets].copy(),
         destroyed_step=None if state.destroyed_step < 0 else state.destroyed_step,

@@ -3,7 +3,10 @@ paper's creature jumps), new muscles allowed.
 
 Measured from contact forces, averaged over esp.sim.rollout.IMPACT_WINDOW (50 ms), so
 what counts is the impulse of a blow, not the one-step contact spikes a walking gait
-makes (`RolloutResult.floor_mean`, N, one average per recorded frame). With `blows` > 1
+makes (`RolloutResult.floor_peak`, N: the largest of every step's average, per recorded
+frame; the gait peak and ATTACK's impacts are judged on every step too. Read at the
+frames alone, one step in ten, blows came out up to 0.5 body weights low: seed 1's
+STRIKE passed 2 of 8 held-out floors so and 5 of 8 on every step). With `blows` > 1
 (the default 3) a strike must come again and again: the measured period is cut into
 `blows` equal parts, and the strike is the weakest part's peak. With 1 it is the
 hardest blow of the period, the paper's single jump (the paper syllabus: no body tried
@@ -198,9 +201,10 @@ def skills_driven_by(genome, skill: str) -> set[str]:
 
 def part_peaks(result, settle: float, parts: int) -> np.ndarray:
     """The largest averaged floor force (N) in each of `parts` equal parts of the
-    measured period (frames after `settle`); 0 for a part with no frame."""
+    measured period (frames after `settle`, each with the steps since the previous
+    frame); 0 for a part with no frame."""
     times = np.asarray(result.times)
-    mean = np.asarray(result.floor_mean)
+    mean = np.asarray(result.floor_peak)
     start = settle - 1e-9
     end = float(times[-1]) if len(times) else settle
     edges = np.linspace(start, end + 1e-9, parts + 1)

@@ -66,7 +66,7 @@ class LoopStruct(ctypes.Structure):
         ("target_touch", _P), ("rec_target", _P), ("impact_force", _D),
         ("n_immediate", _I), ("immediate_rows", _P), ("immediate_after", _P),
         ("immediate_groups", _P), ("impact_window", _I), ("floor_ring", _P),
-        ("rec_floor_mean", _P),
+        ("rec_floor_mean", _P), ("rec_floor_peak", _P),
     ]
 
 

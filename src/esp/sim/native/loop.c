@@ -15,7 +15,7 @@
 
 enum { FAIL_NONE = 0, FAIL_NONFINITE = 1, FAIL_WARNING = 2, FAIL_SPEED = 3, FAIL_NODETYPE = 4 };
 enum { ACC_WORK = 0, ACC_MAXSPEED, ACC_MAXFLOOR, ACC_COMX, ACC_COMY, ACC_COMZ, ACC_FAILVALUE,
-       ACC_IMPACTX, ACC_IMPACTY, ACC_IMPACTZ };
+       ACC_IMPACTX, ACC_IMPACTY, ACC_IMPACTZ, ACC_FRAMEPEAK };
 enum { IST_FRAMES = 0, IST_FAILSTEP, IST_FAILCODE, IST_FAILINDEX, IST_SETTLED, IST_DESTROYED,
        IST_IMPACT };
 
@@ -109,6 +109,8 @@ typedef struct {
   int impact_window;
   double* floor_ring;            /* [impact_window] */
   double* rec_floor_mean;        /* [frames] that average at each frame */
+  double* rec_floor_peak;        /* [frames] its largest value over the steps since the
+                                    previous frame (acc[ACC_FRAMEPEAK] collects it) */
 } esp_loop;
 
 static double clip01(double v) {
@@ -324,6 +326,7 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
     double floor_mean = 0.0;
     for (int k = 0; k < L->impact_window; k++) floor_mean += L->floor_ring[k];
     floor_mean = floor_mean / L->impact_window;
+    if (floor_mean > L->acc[ACC_FRAMEPEAK]) L->acc[ACC_FRAMEPEAK] = floor_mean;
     if (n >= L->measure_from) {
       double work = 0.0;
       for (int j = 0; j < L->n_muscles; j++)
@@ -363,6 +366,8 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
                3 * sizeof(double));
       L->rec_floor_total[f] = floor_total;
       L->rec_floor_mean[f] = floor_mean;
+      L->rec_floor_peak[f] = L->acc[ACC_FRAMEPEAK];
+      L->acc[ACC_FRAMEPEAK] = 0.0;
       for (int t = 0; t < L->n_targets; t++)
         L->rec_target[f * L->n_targets + t] = L->target_force[t];
     }

@@ -23,6 +23,7 @@ from esp.sim.sensors import muscle_length_signal, photoreceptor_signal
 
 FAIL_NONFINITE, FAIL_WARNING, FAIL_SPEED, FAIL_NODETYPE = 1, 2, 3, 4
 ACC_WORK, ACC_MAXSPEED, ACC_MAXFLOOR, ACC_COM, ACC_FAILVALUE, ACC_IMPACT = 0, 1, 2, 3, 6, 7
+ACC_FRAMEPEAK = 10
 IST_FRAMES, IST_FAILSTEP, IST_FAILCODE, IST_FAILINDEX, IST_SETTLED = 0, 1, 2, 3, 4
 IST_DESTROYED, IST_IMPACT = 5, 6
 
@@ -79,7 +80,7 @@ class LoopState:
             "muscle": np.zeros((frames, nm)), "receptor": np.zeros((frames, nr)),
             "winner": np.zeros((frames, g), np.int32), "light": np.zeros((frames, nl, 3)),
             "floor": np.zeros((frames, ns)), "floor_total": np.zeros(frames),
-            "floor_mean": np.zeros(frames),
+            "floor_mean": np.zeros(frames), "floor_peak": np.zeros(frames),
             "target": np.zeros((frames, nt)),
         }
         self.acc = np.zeros(12)
@@ -241,6 +242,8 @@ def _record(state: LoopState, d, now: float, floor_total: float, floor_mean: flo
     r["light"][f] = d.xpos[ix.light_bodies]
     r["floor_total"][f] = floor_total
     r["floor_mean"][f] = floor_mean
+    r["floor_peak"][f] = state.acc[ACC_FRAMEPEAK]
+    state.acc[ACC_FRAMEPEAK] = 0.0
     r["target"][f] = state.target_force[: state.n_targets]
 
 
@@ -279,6 +282,8 @@ def python_steps(state: LoopState, m: mujoco.MjModel, d: mujoco.MjData, n0: int,
         mujoco.mj_step2(m, d)
         floor_total, destroyed = _floor_forces(state, m, d, n, f6)
         floor_mean = _windowed(state, n, floor_total)
+        if floor_mean > state.acc[ACC_FRAMEPEAK]:
+            state.acc[ACC_FRAMEPEAK] = floor_mean
         if n >= state.measure_from:
             work = 0.0
             for j in range(nm):
