@@ -193,8 +193,9 @@ def assess_skill(genome: Genome, skill: str, task: str, params: Mapping, seed: i
 
 
 def _plain(value):
-    """A scenario's figures as JSON can hold them: numbers as floats, a non-finite one
-    (a distance never reached) as None."""
+    """A scenario's figures as JSON can hold them: numbers as floats to 4 decimals (the
+    report stays small; the score keeps every digit), a non-finite one (a distance never
+    reached) as None."""
     if isinstance(value, Mapping):
         return {str(k): _plain(v) for k, v in value.items()}
     if isinstance(value, (list, tuple, np.ndarray)):
@@ -202,7 +203,7 @@ def _plain(value):
     if isinstance(value, (bool, np.bool_)) or value is None or isinstance(value, str):
         return bool(value) if isinstance(value, np.bool_) else value
     number = float(value)
-    return number if math.isfinite(number) else None
+    return round(number, 4) if math.isfinite(number) else None
 
 
 def skill_tasks(genome: Genome, known: Mapping[str, tuple[str, Mapping]]) -> list[tuple]:
