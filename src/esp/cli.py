@@ -88,6 +88,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("show", help="summarise a run and write RUN/fitness.png")
     p.add_argument("run", type=Path)
+    p.add_argument("--brief", action="store_true",
+                   help="settings and the per-stage summary only, no per-generation rows")
 
     p = sub.add_parser("trace", help="record one evaluation of a genome as trace JSON")
     p.add_argument("genome", type=Path)
@@ -230,29 +232,60 @@ def cmd_show(args: argparse.Namespace) -> int:
         settings = store.settings()
         print(f"run {args.run} ({store.kind()})")
         for key, value in settings.items():
-            print(f"  {key} = {json.dumps(value)}")
-        plotted = None
+            print(f"  {key} = {_setting_text(value)}")
+        plotted, summary = None, []
         for stage in store.stages():
             history = store.generations(stage["id"])
             total = stage["settings"].get("generations", "?")
             state = "finished" if stage["finished"] else "open"
+            champions = [(kind, store.champion(stage["id"], kind)) for kind in CHAMPION_KINDS]
+            champions = [(kind, c) for kind, c in champions if c is not None]
+            summary.append((stage["name"], f"{len(history)}/{total}", state,
+                            max((h.best for h in history), default=float("nan")),
+                            sum(h.wall_time for h in history) / 60.0,
+                            " ".join(f"{kind} {c[1].fitness:.3f}" for kind, c in champions)))
+            plotted = history or plotted
+            if args.brief:
+                continue
             print(f"stage {stage['name']}: {len(history)}/{total} generations ({state})")
             print("  gen        best        mean      median   diversity  failures")
             for h in history:
                 print(f"  {h.generation:3d} {h.best:11.5g} {h.mean:11.5g} {h.median:11.5g} "
                       f"{h.diversity:11.4g} {h.failures:9d}")
-            found = store.champion(stage["id"])
-            if found is not None:
-                gen, champ = found
+            if champions:
+                gen, champ = champions[0][1]
                 print(f"  champion: fitness {champ.fitness:.6g}, generation {gen}, "
                       f"individual {champ.index}")
-            plotted = history or plotted
+        if summary:
+            print(f"{'stage':<32} {'generations':>11} {'state':>8} {'best':>7} {'minutes':>8}"
+                  "  champions")
+            for name, gens, state, best, minutes, kinds in summary:
+                print(f"{name:<32} {gens:>11} {state:>8} {best:7.3f} {minutes:8.1f}  {kinds}")
     if not plotted:
         raise RunError(f"{args.run}: no generation recorded yet")
     png = args.run / "fitness.png"
     write_fitness_png(png, [h.best for h in plotted], [h.mean for h in plotted])
     print(f"fitness plot written to {png}")
     return 0
+
+
+# A stage's champions as the store keeps them: the best of its last generation (validated
+# where the stage validates), the one a syllabus run went on with, and that one with its
+# skill encapsulated (scored with its sigma at 1).
+CHAMPION_KINDS = ("best", "picked", "encapsulated")
+
+
+def _setting_text(value) -> str:
+    """A run setting as one readable line: a creature or a syllabus by what it holds, not
+    its whole document."""
+    if isinstance(value, dict) and "segments" in value and "brain" in value:
+        skills = ", ".join(k.get("name", "?") for k in value.get("skills", [])) or "none"
+        return (f"a creature: {len(value['segments'])} segments, {len(value['brain'])} brain "
+                f"nodes, {len(value.get('photoreceptors', []))} photoreceptors; skills {skills}")
+    if isinstance(value, dict) and isinstance(value.get("skill"), list):
+        names = ", ".join(s.get("name", "?") for s in value["skill"])
+        return f"syllabus {value.get('name', '?')!r}: {names}"
+    return json.dumps(value)
 
 
 # -- trace / export / bench -----------------------------------------------------------------

@@ -142,6 +142,18 @@ uses = ["LEFT TURN", "RIGHT TURN"]
     stages = [name for (name,) in con.execute("select name from stages order by id")]
     con.close()
     assert stages == ["TURN TO LIGHT"]
+    # `esp show --brief` names the start creature by what it knows, not its whole genome,
+    # and sums each stage up in one line, champions included
+    capsys.readouterr()
+    assert main(["show", str(out), "--brief"]) == 0
+    shown = capsys.readouterr().out
+    assert "start = a creature: " in shown and "skills FORWARD LOCOMOTION, LEFT TURN, " \
+        "RIGHT TURN" in shown and '"brain"' not in shown
+    assert "syllabus = syllabus 'four': FORWARD LOCOMOTION, LEFT TURN, RIGHT TURN, " \
+        "TURN TO LIGHT" in shown
+    (line,) = [s for s in shown.splitlines() if s.startswith("TURN TO LIGHT ")]
+    assert "2/2" in line and "finished" in line and "encapsulated" in line
+    assert "gen        best" not in shown
     known = json.loads((finished / "final.json").read_text())["skills"]
     final = json.loads((out / "final.json").read_text())["skills"]
     assert final[:3] == known and final[3]["name"] == "TURN TO LIGHT"
