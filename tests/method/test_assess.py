@@ -92,11 +92,17 @@ def test_a_stage_of_an_unfinished_run_is_assessed_with_the_figures_judged(tiny_r
             assert r["scenario"] in printed
             assert f"body_lengths_per_second {r['figures']['body_lengths_per_second']:.2f}" \
                 in printed
+    stage = "stage_id = (select id from stages where name = 'TURN TO LIGHT')"
     with sqlite3.connect(run / "run.db") as db:  # TURN TO LIGHT as while it still runs
-        db.execute("delete from champions where kind = 'encapsulated' and stage_id = "
-                   "(select id from stages where name = 'TURN TO LIGHT')")
+        db.execute(f"delete from champions where kind <> 'best' and {stage}")
+    assert main(["assess", str(run), "--stage", "TURN TO LIGHT", "--only", "TURN TO LIGHT",
+                 "--json", str(out)]) == 0
+    assert "the best so far of 'TURN TO LIGHT' (generation 0" in capsys.readouterr().out
+    assert [s["skill"] for s in json.loads(out.read_text())["skills"]] == ["TURN TO LIGHT"]
+    with sqlite3.connect(run / "run.db") as db:  # ... and before its first generation
+        db.execute(f"delete from champions where {stage}")
     assert main(["assess", str(run), "--stage", "TURN TO LIGHT"]) == 2
-    assert "learned so far: FORWARD LOCOMOTION" in capsys.readouterr().err
+    assert "has not begun; learned so far: FORWARD LOCOMOTION" in capsys.readouterr().err
 
 
 def test_only_the_named_skills_are_assessed(tiny_run, tmp_path, capsys):

@@ -344,7 +344,8 @@ def cmd_assess(args: argparse.Namespace) -> int:
 
         if args.stage is not None:
             plan = run_plan(args.target)
-            genome = stage_creature(args.target, args.stage)
+            genome, what = stage_creature(args.target, args.stage)
+            print(f"{args.target}: {what}")
         else:
             plan = finished_plan(args.target)
             genome = load_genome(args.target / "final.json")
@@ -360,7 +361,7 @@ def cmd_assess(args: argparse.Namespace) -> int:
                     only=tuple(args.only))
     report["target"] = str(args.target)
     if args.stage is not None:
-        report["stage"] = args.stage
+        report["stage"], report["creature"] = args.stage, what
     print(table(report, scenarios=args.scenarios))
     if args.json:
         tmp = args.json.with_name(args.json.name + ".tmp")

@@ -27,6 +27,8 @@ from esp.genome.codec import genome_from_dict, save_genome
 from esp.method.assess import assess, table
 from esp.method.runner import (
     KIND,
+    champion_request,
+    encapsulated_champion,
     known_skills,
     plan_from_dict,
     slug,
@@ -97,9 +99,11 @@ def run_plan(folder: Path):
 
 
 def stage_creature(folder: Path, skill: str):
-    """The creature as a syllabus run, finished or not, had it once it learned `skill`:
-    that stage's encapsulated champion, or the start creature if it came with the skill
-    (InputError naming the run and saying which skills it has learned so far)."""
+    """(the creature as a syllabus run, finished or not, had it once it learned `skill`,
+    what it is in words): that stage's encapsulated champion; the start creature if it
+    came with the skill; while the stage still runs, the best of its latest attempt so
+    far, encapsulated as the runner will (InputError naming the run when the stage has
+    not begun, saying which skills it has learned so far)."""
     plan = run_plan(folder)
     specs = {k.name: k for k in plan.syllabus.skills}
     if skill not in specs:
@@ -107,25 +111,37 @@ def stage_creature(folder: Path, skill: str):
                          f"it has {', '.join(specs)}")
     given = known_skills(plan)
     if skill in given:
-        return genome_from_dict(dict(plan.start), f"{folder}: the start creature")
+        return (genome_from_dict(dict(plan.start), f"{folder}: the start creature"),
+                "the run's start creature, which came with it")
+    spec = specs[skill]
     with RunStore.open(folder, write=False) as store:
         rows = {s["name"]: s["id"] for s in store.stages()}
 
-        def champion(spec):
-            for a in range(1, spec.attempts + 1):
-                sid = rows.get(stage_name(spec.name, a))
-                found = store.champion(sid, "encapsulated") if sid is not None else None
-                if found is not None:
-                    return found[1]
-            return None
+        def attempts(name):
+            return [(a, rows[stage_name(name, a)]) for a in range(1, specs[name].attempts + 1)
+                    if stage_name(name, a) in rows]
 
-        row = champion(specs[skill])
-        learned = [n for n, spec in specs.items() if n in given or champion(spec)]
-    if row is None:
-        raise InputError(str(folder), "--stage", f"stage {skill!r} has no encapsulated "
-                         "champion yet (it is running, or not reached); learned so far: "
-                         f"{', '.join(learned) or 'none'}")
-    return genome_from_dict(row.genome, f"{folder}: {skill}'s champion")
+        def encapsulated(name):
+            return next((c for _, sid in attempts(name)
+                         if (c := store.champion(sid, "encapsulated")) is not None), None)
+
+        done = encapsulated(skill)
+        running = [(a, store.champion(sid, "best")) for a, sid in attempts(skill)]
+        running = [(a, c) for a, c in running if c is not None]
+        learned = [n for n in specs if n in given or encapsulated(n)]
+    if done is not None:
+        return (genome_from_dict(done[1].genome, f"{folder}: {skill}'s champion"),
+                f"{skill}'s encapsulated champion")
+    if not running:
+        raise InputError(str(folder), "--stage", f"stage {skill!r} has not begun; learned "
+                         f"so far: {', '.join(learned) or 'none'}")
+    attempt, (generation, row) = running[-1]
+    index = list(specs).index(skill)
+    settings = stage_settings(plan, index, attempt)
+    genome = encapsulated_champion(row.genome, spec, plan.syllabus,
+                                   champion_request(settings, generation))
+    return genome, (f"the best so far of {stage_name(skill, attempt)!r} (generation "
+                    f"{generation}, fitness {row.fitness:.3f}), encapsulated here")
 
 
 def finished_plan(folder: Path):

@@ -33,6 +33,7 @@ from esp.evolve.population import Variation, eval_seed
 from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_to_dict
 from esp.genome.codec import genome_from_dict, genome_to_dict, save_genome
 from esp.genome.mutate import Permissions
+from esp.genome.types import Genome
 from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
 from esp.method.encapsulate import copy_skill, encapsulate
 from esp.method.syllabus import (
@@ -303,15 +304,8 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             picked = store.champion(stage_id, "picked")
         generation, row = picked
         kill_point("method.picked")
-        enc = encapsulate(genome_from_dict(row.genome, "<run>"), skill.name,
-                          syllabus.pandemonium)
-        request = EvalRequest(task=settings.task, params=settings.params_at(generation),
-                              seed=eval_seed(settings.seed))
-        if skill.task == "forward" and enc.locomotion_direction is None:
-            frame = measure_locomotion_direction(enc, skill.name, request.params,
-                                                 request.seed)
-            if frame is not None:
-                enc = replace(enc, locomotion_direction=frame[0], locomotion_axis=frame[1])
+        request = champion_request(settings, generation)
+        enc = encapsulated_champion(row.genome, skill, syllabus, request)
         after = evaluate_driven(enc, request, {skill.name: 1.0})
         kill_point("method.encapsulated")
         doc = json.loads(json.dumps(genome_to_dict(enc), sort_keys=True))
@@ -323,6 +317,25 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
     final = store.folder / "final.json"
     save_genome(genome_from_dict(seed_doc, str(final)), final)
     return Outcome(status="finished", final=final, stages=tuple(summary))
+
+
+def champion_request(settings: EvolutionSettings, generation: int) -> EvalRequest:
+    """The evaluation a stage champion of `generation` is encapsulated and scored with."""
+    return EvalRequest(task=settings.task, params=settings.params_at(generation),
+                       seed=eval_seed(settings.seed))
+
+
+def encapsulated_champion(doc: Mapping[str, Any], skill: SkillSpec, syllabus: Syllabus,
+                          request: EvalRequest) -> Genome:
+    """A stage champion's genome document with its skill encapsulated (pandemonium groups
+    as the syllabus says); a FORWARD LOCOMOTION champion also gets the locomotion
+    direction it walks in, which the light tasks aim by."""
+    enc = encapsulate(genome_from_dict(dict(doc), "<run>"), skill.name, syllabus.pandemonium)
+    if skill.task == "forward" and enc.locomotion_direction is None:
+        frame = measure_locomotion_direction(enc, skill.name, request.params, request.seed)
+        if frame is not None:
+            enc = replace(enc, locomotion_direction=frame[0], locomotion_axis=frame[1])
+    return enc
 
 
 def _encapsulated(store: RunStore, skill: SkillSpec):
