@@ -29,6 +29,7 @@ from esp.method.runner import (
     KIND,
     champion_request,
     encapsulated_champion,
+    encapsulated_row,
     known_skills,
     plan_from_dict,
     slug,
@@ -117,20 +118,13 @@ def stage_creature(folder: Path, skill: str):
     with RunStore.open(folder, write=False) as store:
         rows = {s["name"]: s["id"] for s in store.stages()}
 
-        def attempts(name):
-            return [(a, rows[stage_name(name, a)]) for a in range(1, specs[name].attempts + 1)
-                    if stage_name(name, a) in rows]
-
-        def encapsulated(name):
-            return next((c for _, sid in attempts(name)
-                         if (c := store.champion(sid, "encapsulated")) is not None), None)
-
-        done = encapsulated(skill)
-        running = [(a, store.champion(sid, "best")) for a, sid in attempts(skill)]
+        done = encapsulated_row(store, spec)
+        running = [(a, store.champion(rows[stage_name(skill, a)], "best"))
+                   for a in range(1, spec.attempts + 1) if stage_name(skill, a) in rows]
         running = [(a, c) for a, c in running if c is not None]
-        learned = [n for n in specs if n in given or encapsulated(n)]
+        learned = [n for n, s in specs.items() if n in given or encapsulated_row(store, s)]
     if done is not None:
-        return (genome_from_dict(done[1].genome, f"{folder}: {skill}'s champion"),
+        return (genome_from_dict(done.genome, f"{folder}: {skill}'s champion"),
                 f"{skill}'s encapsulated champion")
     if not running:
         raise InputError(str(folder), "--stage", f"stage {skill!r} has not begun; learned "

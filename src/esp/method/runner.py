@@ -268,7 +268,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
     for i, skill in enumerate(syllabus.skills):
         if skill.name in given:
             continue  # learned before this run: the start creature has it encapsulated
-        done = _encapsulated(store, skill)
+        done = encapsulated_row(store, skill)
         if done is not None:
             seed_doc = done.genome
             summary.append({"skill": skill.name, "fitness": done.fitness})
@@ -338,7 +338,9 @@ def encapsulated_champion(doc: Mapping[str, Any], skill: SkillSpec, syllabus: Sy
     return enc
 
 
-def _encapsulated(store: RunStore, skill: SkillSpec):
+def encapsulated_row(store: RunStore, skill: SkillSpec):
+    """The encapsulated champion of whichever attempt at `skill` the run went on with, or
+    None while no attempt has one."""
     rows = {s["name"]: s["id"] for s in store.stages()}
     for a in range(1, skill.attempts + 1):
         sid = rows.get(stage_name(skill.name, a))
