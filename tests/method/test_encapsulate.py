@@ -397,3 +397,36 @@ def test_a_fresh_network_drives_every_muscle_through_its_sigma_with_every_skill_
         task, params, scenarios, built, brain = prepare(genome, request)
         controls = np.asarray(run_scenario(built, brain, scenarios[0]).controls)
         assert (controls.std(axis=0) > 0.05).all() == moves
+
+
+def test_a_later_skill_closing_a_loop_through_a_muscle_sigma_leaves_earlier_ones_as_they_were():
+    # A later skill may read a muscle sigma node that an earlier skill drives and wire it,
+    # through its own gate, into that earlier skill's sigma: a cycle of immediate nodes.
+    # With the later skill off, the earlier ones must score exactly as before it existed
+    # (a STRIKE that closed such a loop once took MOVE TO LIGHT from 0.917 to 0).
+    from pathlib import Path
+
+    from esp.genome.codec import load_genome
+    from esp.genome.types import BrainNode
+    from esp.method.assess import paper_tasks
+    from esp.method.control import evaluate_driven
+    from esp.tasks.evaluate import EvalRequest
+
+    genome = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "seed1-walkturns.json")
+    sigma = {k.name: k.sigma for k in genome.skills}
+    left = sigma["LEFT TURN"]
+    left_gates = {n.id for n in genome.brain if n.type == "gate" and left in n.inputs}
+    muscle_sigma = next(n.id for n in genome.brain if n.type == "sigma" and
+                        set(n.inputs) & left_gates and n.id not in sigma.values())
+    later, gate = genome.next_id(), genome.next_id() + 1
+    brain = tuple(dataclasses.replace(n, inputs=n.inputs + (gate,)) if n.id == left else n
+                  for n in genome.brain)
+    looped = dataclasses.replace(genome, brain=brain + (
+        BrainNode(id=later, type="sigma"),
+        BrainNode(id=gate, type="gate", inputs=(muscle_sigma, later))))
+    task, params = paper_tasks()["TURN TO LIGHT"]
+    request = EvalRequest(task=task, params={**params, "duration": 3.0})
+    before = evaluate_driven(genome, request, {"TURN TO LIGHT": 1.0})
+    after = evaluate_driven(looped, request, {"TURN TO LIGHT": 1.0})
+    assert before.failure is None and after.fitness == before.fitness
+    assert after.details == before.details

@@ -59,6 +59,10 @@ class BrainSpec:
       are groups with no member present, settled (no winner) at the end.
     immediate_groups: int32 [...] group indices.
     n_muscles / n_receptors: phenotype counts the bindings index into.
+    skill_rank: int32 [n] per node the learning position of the skill it belongs to (its
+      nodes and sigma node), NO_SKILL for the rest (muscle sigma nodes, a stage's new
+      nodes): where immediate nodes form a cycle, the schedule breaks it at the read of
+      the highest rank (immediate_schedule).
     """
 
     node_ids: np.ndarray
@@ -78,6 +82,7 @@ class BrainSpec:
     immediate_groups: np.ndarray
     n_muscles: int
     n_receptors: int
+    skill_rank: np.ndarray | None = None
 
     @property
     def n_nodes(self) -> int:
@@ -98,7 +103,7 @@ class BrainSpec:
             return self
         return dataclasses.replace(self, **immediate_schedule(
             self.types, self.input_start, self.input_index, self.group_start,
-            self.group_member, held))
+            self.group_member, held, self.skill_rank))
 
     def row(self, node_id: int) -> int:
         """Row of the node with this genome id (KeyError if absent)."""
@@ -154,6 +159,11 @@ def compile_brain(
             elif node.type == "photoreceptor":
                 sensor_index[i] = receptor_of.get(node.ref, -1)
 
+    rank = np.full(n, NO_SKILL, np.int32)
+    for k, skill in enumerate(genome.skills):
+        for node_id in (*skill.nodes, skill.sigma):
+            if node_id in row_of:
+                rank[row_of[node_id]] = k
     sigma_of = {s.name: row_of.get(s.sigma, -1) for s in genome.skills}
     group_start = np.zeros(len(genome.pandemonium) + 1, np.int32)
     members: list[int] = []
@@ -174,14 +184,22 @@ def compile_brain(
         group_start=_frozen(group_start),
         group_member=_frozen(np.array(members, np.int32)),
         group_skills=tuple(tuple(g) for g in genome.pandemonium),
-        **immediate_schedule(types, input_start, inputs, group_start, members),
+        **immediate_schedule(types, input_start, inputs, group_start, members,
+                             rank=rank),
         n_muscles=len(muscle_refs),
         n_receptors=len(receptor_refs),
+        skill_rank=_frozen(rank),
     )
 
 
+# The skill rank of nodes that belong to no skill: above every skill's, since what no
+# skill owns sits below them all (the muscle sigma nodes every skill sums into) or is
+# the wiring of the stage being learned.
+NO_SKILL = 1 << 20
+
+
 def immediate_schedule(types, input_start, inputs, group_start, members,
-                       held=frozenset()) -> dict:
+                       held=frozenset(), rank=None) -> dict:
     """The order immediate nodes are computed in (BrainSpec.immediate_rows and friends).
 
     `held` rows (driven nodes, known for the whole step) depend on nothing: their own
@@ -192,8 +210,13 @@ def immediate_schedule(types, input_start, inputs, group_start, members,
     Units are single immediate nodes, or all present members of pandemonium groups that
     share a member; units are ordered by their dependencies on other immediate nodes
     (Kahn's algorithm, lowest row first among the ready ones, so the order is defined).
-    Should immediate nodes ever form a cycle, the rest follow in row order and read
-    whatever their inputs hold at that moment: still deterministic.
+    Where immediate nodes form a cycle (a later skill wiring a muscle sigma node into an
+    earlier skill's sigma, through its own gate), one read on the cycle has to see the
+    value of the step before: the one from the highest `rank` (NO_SKILL above every
+    skill; ties, the lowest rows), so the feedback wire is the one delayed and every
+    earlier skill's own nodes keep their order. Breaking it at the lowest row instead put
+    a walking gait's gates before their sigma once a STRIKE closed such a loop, and MOVE
+    TO LIGHT, untouched by that STRIKE, went from 0.917 to 0.
     """
     immediate_codes = {t.code for t in NODE_TYPES.values() if t.immediate}
     rows = [i for i, code in enumerate(types) if int(code) in immediate_codes]
@@ -224,10 +247,12 @@ def immediate_schedule(types, input_start, inputs, group_start, members,
              for u, members_ in units.items()}
     order: list[int] = []
     done: set[int] = set()
+    unit_rank = {u: max((int(rank[r]) for r in members_), default=0) if rank is not None
+                 else 0 for u, members_ in units.items()}
     while len(done) < len(units):
         ready = sorted(u for u in units if u not in done and needs[u] <= done)
-        if not ready:  # a cycle: finish in row order
-            ready = sorted(u for u in units if u not in done)
+        if not ready:
+            ready = [_cycle_break(needs, done, unit_rank)]
         for u in ready[:1]:
             order.append(u)
             done.add(u)
@@ -249,3 +274,24 @@ def immediate_schedule(types, input_start, inputs, group_start, members,
     return {"immediate_rows": _frozen(np.array(out_rows, np.int32)),
             "immediate_after": _frozen(np.array(after, np.int32)),
             "immediate_groups": _frozen(np.array(groups, np.int32))}
+
+
+def _cycle_break(needs: dict[int, set[int]], done: set[int], unit_rank: dict[int, int]
+                 ) -> int:
+    """The unit to compute next when none is ready: of the reads that close a cycle
+    among the units left (u needs v, and v needs u again through other units), the one
+    from the highest-ranked v; u goes first and reads v's value of the step before."""
+    left = {u: {v for v in vs if v not in done} for u, vs in needs.items() if u not in done}
+
+    def reach(u: int) -> set[int]:
+        seen, todo = set(), [u]
+        while todo:
+            for v in left[todo.pop()]:
+                if v not in seen:
+                    seen.add(v)
+                    todo.append(v)
+        return seen
+
+    reaches = {u: reach(u) for u in left}
+    closing = [(-unit_rank[v], u, v) for u in left for v in left[u] if u in reaches[v]]
+    return min(closing)[1] if closing else min(left)
