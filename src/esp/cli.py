@@ -241,7 +241,7 @@ def cmd_show(args: argparse.Namespace) -> int:
             champions = [(kind, store.champion(stage["id"], kind)) for kind in CHAMPION_KINDS]
             champions = [(kind, c) for kind, c in champions if c is not None]
             summary.append((stage["name"], f"{len(history)}/{total}", state,
-                            max((h.best for h in history), default=float("nan")),
+                            f"{max(h.best for h in history):7.3f}" if history else "-",
                             sum(h.wall_time for h in history) / 60.0,
                             " ".join(f"{kind} {c[1].fitness:.3f}" for kind, c in champions)))
             plotted = history or plotted
@@ -260,7 +260,7 @@ def cmd_show(args: argparse.Namespace) -> int:
             print(f"{'stage':<32} {'generations':>11} {'state':>8} {'best':>7} {'minutes':>8}"
                   "  champions")
             for name, gens, state, best, minutes, kinds in summary:
-                print(f"{name:<32} {gens:>11} {state:>8} {best:7.3f} {minutes:8.1f}  {kinds}")
+                print(f"{name:<32} {gens:>11} {state:>8} {best:>7} {minutes:8.1f}  {kinds}")
     if not plotted:
         raise RunError(f"{args.run}: no generation recorded yet")
     png = args.run / "fitness.png"
