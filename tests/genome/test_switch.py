@@ -9,9 +9,10 @@ import pytest
 
 from esp.brain.compile import compile_brain
 from esp.brain.reference import ReferenceBrain
-from esp.evolve.population import Variation, initial_population
+from esp.evolve.population import Variation, built_frame, initial_population
 from esp.evolve.settings import EvolutionSettings
 from esp.genome.codec import genome_to_dict, load_genome, validate
+from esp.genome.limits import DEFAULT_LIMITS
 from esp.genome.mutate import Permissions
 from esp.genome.switch import random_switch_network
 from esp.genome.sync import phenotype_refs
@@ -89,3 +90,36 @@ def test_switch_networks_give_part_of_generation_zero_a_switch_on_the_seed():
     other = Variation(permissions=Permissions(body=False, muscles=False, uses=("ATTACK",)))
     origins = [i.origin for i in initial_population(settings, other, [seed])]
     assert origins == ["seed"] + ["mutation"] * 8 + ["fresh"] * 2
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_pitched_switch_grows_a_new_eye_at_that_pitch_and_a_level_in_range(seed):
+    rotation = built_frame(CREATURE, DEFAULT_LIMITS)[0]
+    switched = random_switch_network(np.random.default_rng(seed), CREATURE, PAIR,
+                                     eye_pitch=(-75.0, -45.0, rotation), levels=(0.7, 0.9))
+    validate(switched)
+    new_eyes = [p for p in switched.photoreceptors if p not in CREATURE.photoreceptors]
+    assert len(new_eyes) == 1
+    world = rotation @ np.asarray(new_eyes[0].direction)
+    pitch = np.degrees(np.arcsin(world[2] / np.linalg.norm(world)))
+    assert -75.0 - 1e-6 <= pitch <= -45.0 + 1e-6
+    level = next(n.params["level"] for n in switched.brain
+                 if n.type == "threshold" and n.id not in {m.id for m in CREATURE.brain})
+    assert 0.7 <= level <= 0.9
+
+
+def test_a_stage_asking_for_pitched_switch_eyes_gets_them_in_generation_zero():
+    seed = genome_to_dict(CREATURE)
+    settings = EvolutionSettings(population=7, switch_networks=0.5, switch_eye_pitch_min=-70.0,
+                                 switch_eye_pitch_max=-50.0, switch_level_min=0.8,
+                                 switch_level_max=0.9)
+    variation = Variation(permissions=Permissions(body=False, muscles=False, uses=PAIR))
+    rotation = built_frame(CREATURE, DEFAULT_LIMITS)[0]
+    grown = [i for i in initial_population(settings, variation.with_settings(settings), [seed])
+             if i.origin == "switch"]
+    assert len(grown) == 3
+    for individual in grown:
+        eyes = individual.genome["photoreceptors"][len(CREATURE.photoreceptors):]
+        assert len(eyes) == 1
+        world = rotation @ np.asarray(eyes[0]["direction"])
+        assert -70.0 - 1e-6 <= np.degrees(np.arcsin(world[2] / np.linalg.norm(world))) <= -50.0 + 1e-6

@@ -26,6 +26,7 @@ from esp.genome.mutate import MutationRates, Permissions, mutate
 from esp.genome.random import random_genome, random_skill_network
 from esp.genome.steer import SIDE_RANGE as STEERING_SIDES
 from esp.genome.steer import random_steering_network
+from esp.genome.switch import LEVEL_RANGE as SWITCH_LEVELS
 from esp.genome.switch import random_switch_network
 
 # The `purpose` entry of every SeedSequence, so streams never overlap.
@@ -87,12 +88,20 @@ class Variation:
     permissions: Permissions = field(default_factory=Permissions)
     limits: MorphologyLimits = field(default_factory=MorphologyLimits)
     steering_sides: tuple[float, float] = STEERING_SIDES  # degrees, for Variation.steer
+    # degrees above the horizontal of a switch network's new eye (None: any direction),
+    # and its threshold's range, for Variation.switch
+    switch_pitch: tuple[float, float] | None = None
+    switch_levels: tuple[float, float] = SWITCH_LEVELS
 
     def with_settings(self, settings: EvolutionSettings) -> Variation:
-        """These operators with a stage's mutation rates and steering eye sides."""
+        """These operators with a stage's mutation rates, steering eye sides and switch
+        eye pitch and levels."""
+        pitch = (settings.switch_eye_pitch_min, settings.switch_eye_pitch_max)
         return replace(self, rates=settings.mutation,
                        steering_sides=(settings.steering_side_min,
-                                       settings.steering_side_max))
+                                       settings.steering_side_max),
+                       switch_pitch=None if pitch[0] is None else pitch,
+                       switch_levels=(settings.switch_level_min, settings.switch_level_max))
 
     def random(self, rng: np.random.Generator) -> dict:
         return _plain(genome_to_dict(random_genome(rng, limits=self.limits)))
@@ -109,9 +118,13 @@ class Variation:
 
     def switch(self, genome: dict, rng: np.random.Generator) -> dict:
         """The genome with a random switch between the two skills the stage uses."""
-        g = random_switch_network(rng, _decode(genome), tuple(self.permissions.uses),
-                                  limits=self.limits,
-                                  new_eyes=self.permissions.photoreceptors)
+        g = _decode(genome)
+        pitch = None
+        if self.switch_pitch is not None:
+            pitch = (*self.switch_pitch, built_frame(g, self.limits)[0])
+        g = random_switch_network(rng, g, tuple(self.permissions.uses), limits=self.limits,
+                                  new_eyes=self.permissions.photoreceptors,
+                                  eye_pitch=pitch, levels=self.switch_levels)
         return _plain(genome_to_dict(g))
 
     @property

@@ -67,6 +67,16 @@ class EvolutionSettings:
         0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills, "
         "the fraction that is a seed given a random switch between them (an eye, a "
         "threshold, maybe a latch; esp.genome.switch) instead of a mutant of it", cli=True)
+    switch_eye_pitch_min: float | None = _opt(
+        None, "degrees above the horizontal (negative: below): a switch network's new eye "
+        "looks at least this far up, at a random heading (default: any direction; "
+        "esp.genome.switch)", cli=True)
+    switch_eye_pitch_max: float | None = _opt(
+        None, "degrees: ... and at most this far (set both or neither)", cli=True)
+    switch_level_min: float = _opt(
+        0.05, "a switch network's threshold on its eye is at least this", cli=True)
+    switch_level_max: float = _opt(
+        0.95, "... and at most this (drawn between the two)", cli=True)
     steering_networks: float = _opt(
         0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills "
         "and may grow eyes, the fraction that is a seed given a random steering network "
@@ -328,6 +338,15 @@ def _check(s: EvolutionSettings, source: str) -> None:
     if not 0.0 < s.steering_side_min <= s.steering_side_max < 180.0:
         bad("steering_side_min", "steering_side_min and steering_side_max must satisfy "
             f"0 < min <= max < 180, got {s.steering_side_min} and {s.steering_side_max}")
+    pitch = (s.switch_eye_pitch_min, s.switch_eye_pitch_max)
+    if (pitch[0] is None) != (pitch[1] is None) or (
+            pitch[0] is not None and not -90.0 <= pitch[0] <= pitch[1] <= 90.0):
+        bad("switch_eye_pitch_min", "switch_eye_pitch_min and switch_eye_pitch_max must "
+            f"both be set, with -90 <= min <= max <= 90, or neither; got {pitch[0]} and "
+            f"{pitch[1]}")
+    if not 0.0 <= s.switch_level_min <= s.switch_level_max <= 1.0:
+        bad("switch_level_min", "switch_level_min and switch_level_max must satisfy "
+            f"0 <= min <= max <= 1, got {s.switch_level_min} and {s.switch_level_max}")
     if s.stall_generations < 0:
         bad("stall_generations", f"must be 0 (never) or more, got {s.stall_generations}")
     if s.stall_generations and any(s.variation):

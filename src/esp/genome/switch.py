@@ -12,11 +12,24 @@ turned away and back and the creature dithered (at most 0.030); a sigma held at 
 instead of 1 ran its skill at half strength and struck nothing. Evolution starting from
 the bare creature has to find the eye, the level, the latch and both wires at once;
 EvolutionSettings.switch_networks puts such guesses into generation 0.
+
+ATTACK has to switch by distance, and a disc's light on the floor says how near it is
+best to an eye that looks down: far away the light lies near the horizon, off the eye's
+axis, and grows brighter only once the creature is nearly over it. So a stage can ask
+for the new eye `eye_pitch` degrees above the horizontal (negative: below; at a random
+heading, placed by the built pose) and a level in `levels`. Offline, on seed 1's ATTACK
+start creature (runs driven by MOVE TO LIGHT, 28 discs: the four training ones and 24
+held-out), the first frame an eye 60 to 75 degrees down read over 0.75 to 0.9 was
+within 0.8 body lengths of the disc in 15 of the 18 approaches that came that close,
+where level eyes managed 12 at best; hand-set, such a switch passed 4 of 9 held-out
+ATTACK scenes where the evolved switch passed 2 (docs/results.md).
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
+
+import math
 
 import numpy as np
 
@@ -32,22 +45,29 @@ LEVEL_RANGE = (0.05, 0.95)
 
 def random_switch_network(rng: np.random.Generator, genome: Genome, skills: tuple[str, str],
                           limits: MorphologyLimits = DEFAULT_LIMITS,
-                          new_eyes: bool = True) -> Genome:
+                          new_eyes: bool = True,
+                          eye_pitch: tuple[float, float, np.ndarray] | None = None,
+                          levels: tuple[float, float] = LEVEL_RANGE) -> Genome:
     """The creature with a switch between two learned skills (module docstring): an eye
     (a new one on the root facing a random way, when `new_eyes` and the limits allow,
-    else one it has), threshold, maybe a latch, and the switch into one skill's sigma
-    node, its complement into the other's. The creature unchanged if it has no eye to
-    use or no room for the nodes."""
+    else one it has), threshold (level drawn from `levels`), maybe a latch, and the
+    switch into one skill's sigma node, its complement into the other's. `eye_pitch`:
+    (lowest, highest pitch in degrees, the built pose's root rotation matrix): the eye
+    is a new one at such a pitch whenever it can be. The creature unchanged if it has no
+    eye to use or no room for the nodes."""
     sigma = {k.name: k.sigma for k in genome.skills}
     # room for an eye node, a threshold, a latch and a complement
     if not all(name in sigma for name in skills) or \
             grown_brain_nodes(genome.brain) + 4 > limits.max_brain_nodes:
         return genome
-    genome, eye = _an_eye(rng, genome, limits, new_eyes)
+    if eye_pitch is None:
+        genome, eye = _an_eye(rng, genome, limits, new_eyes)
+    else:
+        genome, eye = _a_pitched_eye(rng, genome, limits, new_eyes, eye_pitch)
     if eye is None:
         return genome
     nid = genome.next_id()
-    level = float(rng.uniform(*LEVEL_RANGE))
+    level = float(rng.uniform(*levels))
     nodes = [BrainNode(id=nid, type="threshold", params={"level": level}, inputs=(eye,))]
     switch = nid
     if rng.random() < LATCH_PROBABILITY:
@@ -72,6 +92,28 @@ def _an_eye(rng: np.random.Generator, genome: Genome, limits: MorphologyLimits,
         grown, eye = grow_eye(genome, random_unit(rng), limits.max_segments)
         if eye is not None:
             return grown, eye
+    if not eyes:
+        return genome, None
+    return genome, int(eyes[int(rng.integers(len(eyes)))])
+
+
+def _a_pitched_eye(rng: np.random.Generator, genome: Genome, limits: MorphologyLimits,
+                   new_eyes: bool, eye_pitch: tuple[float, float, np.ndarray]
+                   ) -> tuple[Genome, int | None]:
+    """(genome, photoreceptor node id): a new eye on the root looking `eye_pitch` degrees
+    above the horizontal in the built pose, at a random heading; one the creature has if
+    it may not grow one or has no room; None if it has none."""
+    low, high, rotation = eye_pitch
+    pitch = math.radians(float(rng.uniform(low, high)))
+    heading = float(rng.uniform(-math.pi, math.pi))
+    world = np.array([math.cos(pitch) * math.cos(heading),
+                      math.cos(pitch) * math.sin(heading), math.sin(pitch)])
+    if new_eyes and len(genome.photoreceptors) < limits.max_photoreceptors:
+        local = np.asarray(rotation).T @ world
+        grown, eye = grow_eye(genome, tuple(float(x) for x in local), limits.max_segments)
+        if eye is not None:
+            return grown, eye
+    eyes = [n.id for n in genome.brain if n.type == "photoreceptor"]
     if not eyes:
         return genome, None
     return genome, int(eyes[int(rng.integers(len(eyes)))])
