@@ -92,6 +92,12 @@ def test_switch_networks_give_part_of_generation_zero_a_switch_on_the_seed():
     assert origins == ["seed"] + ["mutation"] * 8 + ["fresh"] * 2
 
 
+def _pitch(rotation, direction) -> float:
+    """Degrees above the horizontal of a root-frame direction in the built pose."""
+    world = rotation @ np.asarray(direction)
+    return float(np.degrees(np.arcsin(world[2] / np.linalg.norm(world))))
+
+
 @pytest.mark.parametrize("seed", range(4))
 def test_a_pitched_switch_grows_a_new_eye_at_that_pitch_and_a_level_in_range(seed):
     rotation = built_frame(CREATURE, DEFAULT_LIMITS)[0]
@@ -100,9 +106,7 @@ def test_a_pitched_switch_grows_a_new_eye_at_that_pitch_and_a_level_in_range(see
     validate(switched)
     new_eyes = [p for p in switched.photoreceptors if p not in CREATURE.photoreceptors]
     assert len(new_eyes) == 1
-    world = rotation @ np.asarray(new_eyes[0].direction)
-    pitch = np.degrees(np.arcsin(world[2] / np.linalg.norm(world)))
-    assert -75.0 - 1e-6 <= pitch <= -45.0 + 1e-6
+    assert -75.0 - 1e-6 <= _pitch(rotation, new_eyes[0].direction) <= -45.0 + 1e-6
     level = next(n.params["level"] for n in switched.brain
                  if n.type == "threshold" and n.id not in {m.id for m in CREATURE.brain})
     assert 0.7 <= level <= 0.9
@@ -121,5 +125,4 @@ def test_a_stage_asking_for_pitched_switch_eyes_gets_them_in_generation_zero():
     for individual in grown:
         eyes = individual.genome["photoreceptors"][len(CREATURE.photoreceptors):]
         assert len(eyes) == 1
-        world = rotation @ np.asarray(eyes[0]["direction"])
-        assert -70.0 - 1e-6 <= np.degrees(np.arcsin(world[2] / np.linalg.norm(world))) <= -50.0 + 1e-6
+        assert -70.0 - 1e-6 <= _pitch(rotation, eyes[0]["direction"]) <= -50.0 + 1e-6

@@ -27,9 +27,8 @@ ATTACK scenes where the evolved switch passed 2 (docs/results.md).
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import math
+from dataclasses import replace
 
 import numpy as np
 
