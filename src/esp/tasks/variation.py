@@ -15,9 +15,11 @@ draw, so the pair stays a pair. Scenes without lights or targets (the body skill
 dark scene) are left as they are. Held-out scenarios are never varied.
 
 Measured (docs/results.md, "Scenario variation"): seed 1's MOVE TO LIGHT reached 35 of 36
-held-out lights varied against 28 of 36 on fixed scenes; TURN TO LIGHT, TURN FROM LIGHT,
-RETREAT and ATTACK did worse varied, so the paper syllabus varies MOVE TO LIGHT's scenes
-only. A scene with a lead-in walk (STRIKE's, a turn's `lead_in`) can instead walk longer
+held-out lights varied against 28 of 36 on fixed scenes; TURN TO LIGHT, TURN FROM LIGHT
+and RETREAT did worse varied, and so did ATTACK while its switch eyes looked any way;
+with a switch eye that looks down, seed 1's ATTACK passed 15 of 27 held-out scenes varied
+against 10 of 27 fixed. So the paper syllabus varies MOVE TO LIGHT's and ATTACK's scenes.
+A scene with a lead-in walk (STRIKE's, a turn's `lead_in`) can instead walk longer
 by its own draw from [0, vary_lead_in] s: the paper syllabus does so for STRIKE and the two
 turns, which otherwise fit the state a few fixed walks leave the gait in.
 """
