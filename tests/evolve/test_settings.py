@@ -68,6 +68,8 @@ def test_round_trip_through_dict_is_exact():
     ("target_fitness = nan", "target_fitness", "finite"),
     ("stall_generations = -1", "stall_generations", "0 (never) or more"),
     ("stall_generations = 5\nvary_angle = 30.0", "stall_generations", "do not compare"),
+    ("stall_generations = 5\nvary_friction = 0.3", "stall_generations", "do not compare"),
+    ("vary_friction = 1.5", "vary_friction", "[0, 1]"),
     ("[mutation]\nadd_nod = 0.1", "mutation.add_nod", "unknown mutation rate"),
     ("[mutation]\nadd_node = 2.0", "mutation.add_node", "probability"),
     ("[[shaping]]\nparams = {}", "shaping[0].from_generation", "missing"),

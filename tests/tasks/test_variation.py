@@ -106,3 +106,25 @@ def test_lead_in_walks_grow_by_their_own_draw_and_nothing_else_moves():
     other = EvalRequest(task="strike", seed=2, variation=(0.0, 0.0, 3.0),
                         params={"friction_spread": 0.4, "lead_in": 0.6})
     assert walks != [s.settle for s in prepare(SEEKER, other)[2]]
+
+
+def test_floor_variation_changes_each_floor_by_its_own_factor_within_the_range():
+    base = task_scenarios("forward", friction_spread=0.4)
+    varied = vary_scenarios(base, np.random.default_rng(7), 0.0, 0.0, 0.0, 0.5)
+    factors = [v.info["varied_friction"] for v in varied]
+    assert all(1 / 1.5 <= f <= 1.5 for f in factors) and len(set(factors)) == len(base)
+    for b, v, f in zip(base, varied, factors, strict=True):
+        assert v.scene.floor_friction == pytest.approx(b.scene.floor_friction * f)
+        assert v.duration == b.duration and v.settle == b.settle
+    # the same generator draws the same floors; without it nothing changes
+    again = vary_scenarios(base, np.random.default_rng(7), 0.0, 0.0, 0.0, 0.5)
+    assert [v.scene for v in again] == [v.scene for v in varied]
+    assert vary_scenarios(base, np.random.default_rng(7), 0.0, 0.0, 0.0, 0.0) == base
+    # through a request: its seed decides the floors
+    request = EvalRequest(task="forward", seed=1, variation=(0.0, 0.0, 0.0, 0.5),
+                          params={"friction_spread": 0.4})
+    floors = [s.scene.floor_friction for s in prepare(SEEKER, request)[2]]
+    assert floors == [s.scene.floor_friction for s in prepare(SEEKER, request)[2]]
+    other = EvalRequest(task="forward", seed=2, variation=(0.0, 0.0, 0.0, 0.5),
+                        params={"friction_spread": 0.4})
+    assert floors != [s.scene.floor_friction for s in prepare(SEEKER, other)[2]]

@@ -104,6 +104,10 @@ class EvolutionSettings:
         0.0, "seconds: every generation makes each training scene's lead-in walk (STRIKE's "
         "or a turn's lead_in) longer by its own draw from [0, this] (esp.tasks.variation)",
         cli=True)
+    vary_friction: float = _opt(
+        0.0, "every generation multiplies each training scene's floor friction by its own "
+        "factor drawn from [1 / (1 + this), 1 + this], even in ratio (esp.tasks.variation)",
+        cli=True)
     validate_angle: float = _opt(
         0.0, "degrees: a stage whose scenes are not varied picks its champion the way a "
         "varied stage does, of the last generation's five best the best mean over the "
@@ -144,18 +148,19 @@ class EvolutionSettings:
         return params
 
     @property
-    def variation(self) -> tuple[float, float, float]:
-        """(vary_angle, vary_distance, vary_lead_in): what EvalRequest.variation takes."""
-        return (self.vary_angle, self.vary_distance, self.vary_lead_in)
+    def variation(self) -> tuple[float, float, float, float]:
+        """(vary_angle, vary_distance, vary_lead_in, vary_friction): what
+        EvalRequest.variation takes."""
+        return (self.vary_angle, self.vary_distance, self.vary_lead_in, self.vary_friction)
 
     @property
-    def validation(self) -> tuple[float, float, float]:
+    def validation(self) -> tuple[float, float, float, float]:
         """The variation a finished stage's champion is picked on: the stage's own when
-        it is varied, else (validate_angle, validate_distance, 0); zeros: no pick, the
+        it is varied, else (validate_angle, validate_distance, 0, 0); zeros: no pick, the
         last generation's best is the champion."""
         if any(self.variation):
             return self.variation
-        return (self.validate_angle, self.validate_distance, 0.0)
+        return (self.validate_angle, self.validate_distance, 0.0, 0.0)
 
 
 def option_fields() -> list:
@@ -351,9 +356,9 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("stall_generations", f"must be 0 (never) or more, got {s.stall_generations}")
     if s.stall_generations and any(s.variation):
         # Each varied generation's best met its own draw: one lucky draw would stall it.
-        bad("stall_generations", "cannot be used with vary_angle, vary_distance or "
-            "vary_lead_in: each generation's best is scored on scenes of its own, so the "
-            "bests of two generations do not compare")
+        bad("stall_generations", "cannot be used with vary_angle, vary_distance, "
+            "vary_lead_in or vary_friction: each generation's best is scored on scenes of "
+            "its own, so the bests of two generations do not compare")
     if not 0.0 <= s.vary_angle <= 180.0:
         bad("vary_angle", f"must be in [0, 180] degrees, got {s.vary_angle}")
     if not 0.0 <= s.vary_distance < 1.0:
@@ -362,6 +367,8 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("validate_angle", f"must be in [0, 180] degrees, got {s.validate_angle}")
     if not 0.0 <= s.validate_distance < 1.0:
         bad("validate_distance", f"must be in [0, 1), got {s.validate_distance}")
+    if not 0.0 <= s.vary_friction <= 1.0:
+        bad("vary_friction", f"must be in [0, 1], got {s.vary_friction}")
     if not 0.0 <= s.vary_lead_in <= 60.0:
         bad("vary_lead_in", f"must be in [0, 60] seconds, got {s.vary_lead_in}")
     if not 0.0 < s.survivors <= 1.0:

@@ -31,15 +31,15 @@ _LAYOUTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 class EvalRequest:
     """What to evaluate a genome on: a registered task, its parameters, and the seed its
     scenarios draw from (same request, same result). variation: (degrees, distance
-    ratio, lead-in seconds) by which the task's own scenes are turned, scaled and their
-    walks made longer, drawn from the seed (esp.tasks.variation; zeros leave them as
-    the task made them)."""
+    ratio, lead-in seconds, friction ratio) by which the task's own scenes are turned,
+    scaled, their walks made longer and their floors made slipperier or grippier, drawn
+    from the seed (esp.tasks.variation; zeros leave them as the task made them)."""
 
     task: str
     params: Mapping[str, Any] = field(default_factory=dict)
     seed: int = 0
     max_segments: int = DEFAULT_MAX_SEGMENTS
-    variation: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    variation: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)

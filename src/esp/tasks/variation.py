@@ -21,7 +21,12 @@ with a switch eye that looks down, seed 1's ATTACK passed 15 of 27 held-out scen
 against 10 of 27 fixed. So the paper syllabus varies MOVE TO LIGHT's and ATTACK's scenes.
 A scene with a lead-in walk (STRIKE's, a turn's `lead_in`) can instead walk longer
 by its own draw from [0, vary_lead_in] s: the paper syllabus does so for STRIKE and the two
-turns, which otherwise fit the state a few fixed walks leave the gait in.
+turns, which otherwise fit the state a few fixed walks leave the gait in. With
+vary_friction f, every scene's floor friction is also multiplied by its own factor
+(1 + f)^u, u drawn from [-1, 1]: a skill trained on a few fixed floors can fit them
+(seed 5's FORWARD LOCOMOTION walked 1.35 body lengths a second on floor 0.8 and 0.35 to
+0.59 on the held-out floors around it), and a varied stage's champion is then also
+picked on fresh floors.
 """
 
 from __future__ import annotations
@@ -37,14 +42,17 @@ from esp.tasks.registry import Scenario
 
 
 def vary_scenarios(scenarios: Sequence[Scenario], rng: np.random.Generator,
-                   angle_deg: float, distance: float, lead_in: float = 0.0
-                   ) -> list[Scenario]:
-    """Each scenario turned and scaled by its direction's draw and its walk made longer
-    by its own (module docstring); its info gains `varied_angle` (degrees) and
-    `varied_scale`, or `varied_lead_in` (seconds)."""
+                   angle_deg: float, distance: float, lead_in: float = 0.0,
+                   friction: float = 0.0) -> list[Scenario]:
+    """Each scenario turned and scaled by its direction's draw, its walk made longer and
+    its floor's friction changed by its own (module docstring); its info gains
+    `varied_angle` (degrees) and `varied_scale`, `varied_lead_in` (seconds),
+    `varied_friction` (the factor)."""
     draws: dict[tuple, tuple[float, float]] = {}
     out = []
     for index, sc in enumerate(scenarios):
+        if friction > 0:
+            sc = _on_other_floor(sc, (1.0 + friction) ** (2.0 * float(rng.random()) - 1.0))
         if lead_in > 0 and sc.info.get("lead_in"):
             sc = _walked_longer(sc, lead_in * float(rng.random()))
         if not sc.scene.lights and not sc.scene.targets:
@@ -59,6 +67,14 @@ def vary_scenarios(scenarios: Sequence[Scenario], rng: np.random.Generator,
         turn, scale = draws[key]
         out.append(_moved(sc, math.radians(turn), scale, turn))
     return out
+
+
+def _on_other_floor(sc: Scenario, factor: float) -> Scenario:
+    """`sc` on a floor of `factor` times its friction."""
+    friction = sc.scene.floor_friction * factor
+    return dataclasses.replace(sc, name=f"{sc.name}, floor x{factor:.3f}",
+                               scene=dataclasses.replace(sc.scene, floor_friction=friction),
+                               info={**sc.info, "varied_friction": factor})
 
 
 def _walked_longer(sc: Scenario, extra: float) -> Scenario:
