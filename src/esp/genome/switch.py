@@ -21,8 +21,10 @@ heading, placed by the built pose) and a level in `levels`. Offline, on seed 1's
 start creature (runs driven by MOVE TO LIGHT, 28 discs: the four training ones and 24
 held-out), the first frame an eye 60 to 75 degrees down read over 0.75 to 0.9 was
 within 0.8 body lengths of the disc in 15 of the 18 approaches that came that close,
-where level eyes managed 12 at best; hand-set, such a switch passed 4 of 9 held-out
-ATTACK scenes where the evolved switch passed 2 (docs/results.md).
+where level eyes managed 12 at best; hand-set, such a switch passed 11 of 27 held-out
+ATTACK scenes where the evolved level-eye switch passed 4 (docs/results.md). FIGHT OR
+FLIGHT's eye looks up instead: the stack's upper lights are in its view, the disc's
+hardly (hand-set at 60 degrees up it fled 8 of 8 held-out stacks).
 """
 
 from __future__ import annotations
