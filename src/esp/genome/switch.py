@@ -93,9 +93,7 @@ def _an_eye(rng: np.random.Generator, genome: Genome, limits: MorphologyLimits,
         grown, eye = grow_eye(genome, random_unit(rng), limits.max_segments)
         if eye is not None:
             return grown, eye
-    if not eyes:
-        return genome, None
-    return genome, int(eyes[int(rng.integers(len(eyes)))])
+    return _an_eye_it_has(rng, genome)
 
 
 def _a_pitched_eye(rng: np.random.Generator, genome: Genome, limits: MorphologyLimits,
@@ -114,6 +112,11 @@ def _a_pitched_eye(rng: np.random.Generator, genome: Genome, limits: MorphologyL
         grown, eye = grow_eye(genome, tuple(float(x) for x in local), limits.max_segments)
         if eye is not None:
             return grown, eye
+    return _an_eye_it_has(rng, genome)
+
+
+def _an_eye_it_has(rng: np.random.Generator, genome: Genome) -> tuple[Genome, int | None]:
+    """(genome, one of its photoreceptor node ids at random); None if it has none."""
     eyes = [n.id for n in genome.brain if n.type == "photoreceptor"]
     if not eyes:
         return genome, None
