@@ -14,7 +14,7 @@ from esp.evolve.population import Variation, built_frame, initial_population
 from esp.evolve.settings import EvolutionSettings
 from esp.genome import approach
 from esp.genome.approach import random_approach_network
-from esp.genome.codec import genome_to_dict, load_genome, validate
+from esp.genome.codec import genome_from_dict, genome_to_dict, load_genome, validate
 from esp.genome.limits import DEFAULT_LIMITS
 from esp.genome.mutate import Permissions
 from esp.genome.steer import eye_directions
@@ -126,3 +126,24 @@ def test_approach_networks_take_their_share_of_generation_zero():
     origins = [i.origin for i in initial_population(settings, Variation(permissions=blind),
                                                     [seed])]
     assert origins == ["seed"] + ["mutation"] * 10
+
+
+def test_the_stage_settings_put_approach_eyes_behind_for_walking_away():
+    # RETREAT's approach networks look back: a light straight behind is seen by both
+    # eyes alike and the creature walks on, anywhere else it turns away
+    seed = genome_to_dict(STEERER)
+    settings = EvolutionSettings(population=5, approach_networks=0.5,
+                                 approach_side_min=140.0, approach_side_max=140.0)
+    eyes = Permissions(body=False, muscles=False, photoreceptors=True, uses=USES)
+    variation = Variation(permissions=eyes).with_settings(settings)
+    rotation, heading, _ = built_frame(STEERER, DEFAULT_LIMITS)
+    grown = [genome_from_dict(i.genome, "<test>")
+             for i in initial_population(settings, variation, [seed])
+             if i.origin == "approach"]
+    assert len(grown) == 2
+    for g in grown:
+        sides = sorted(math.degrees(math.remainder(math.atan2(w[1], w[0]) - heading,
+                                                   math.tau))
+                       for w in (rotation @ np.asarray(p.direction)
+                                 for p in new_eyes(STEERER, g)))
+        assert sides == pytest.approx([-140.0, 140.0])

@@ -18,6 +18,7 @@ import numpy as np
 
 from esp.evolve.selection import elite_indices, select
 from esp.evolve.settings import SEEDED_NETWORKS, EvolutionSettings
+from esp.genome.approach import SIDE_RANGE as APPROACH_SIDES
 from esp.genome.approach import random_approach_network
 from esp.genome.codec import genome_from_dict, genome_to_dict
 from esp.genome.crossover import crossover, graft
@@ -88,18 +89,21 @@ class Variation:
     permissions: Permissions = field(default_factory=Permissions)
     limits: MorphologyLimits = field(default_factory=MorphologyLimits)
     steering_sides: tuple[float, float] = STEERING_SIDES  # degrees, for Variation.steer
+    approach_sides: tuple[float, float] = APPROACH_SIDES  # degrees, Variation.approach
     # degrees above the horizontal of a switch network's new eye (None: any direction),
     # and its threshold's range, for Variation.switch
     switch_pitch: tuple[float, float] | None = None
     switch_levels: tuple[float, float] = SWITCH_LEVELS
 
     def with_settings(self, settings: EvolutionSettings) -> Variation:
-        """These operators with a stage's mutation rates, steering eye sides and switch
-        eye pitch and levels."""
+        """These operators with a stage's mutation rates, steering and approach eye
+        sides and switch eye pitch and levels."""
         pitch = (settings.switch_eye_pitch_min, settings.switch_eye_pitch_max)
         return replace(self, rates=settings.mutation,
                        steering_sides=(settings.steering_side_min,
                                        settings.steering_side_max),
+                       approach_sides=(settings.approach_side_min,
+                                       settings.approach_side_max),
                        switch_pitch=None if pitch[0] is None else pitch,
                        switch_levels=(settings.switch_level_min, settings.switch_level_max))
 
@@ -147,7 +151,8 @@ class Variation:
         uses (the first steers, the second walks)."""
         g = _decode(genome)
         g = random_approach_network(rng, g, tuple(self.permissions.uses),
-                                    built_frame(g, self.limits), limits=self.limits)
+                                    built_frame(g, self.limits), limits=self.limits,
+                                    sides=self.approach_sides)
         return _plain(genome_to_dict(g))
 
     def mutate(self, genome: dict, rng: np.random.Generator) -> dict:

@@ -93,6 +93,12 @@ class EvolutionSettings:
         "(two mirrored eyes; the first skill runs while the light is off to one side or "
         "out of sight, the second otherwise; esp.genome.approach) instead of a mutant of "
         "it", cli=True)
+    approach_side_min: float = _opt(
+        15.0, "degrees: an approach network's two eyes look at least this far either side "
+        "of the locomotion heading (over 90: behind the creature, for walking away)",
+        cli=True)
+    approach_side_max: float = _opt(
+        60.0, "degrees: ... and at most this far (drawn between the two)", cli=True)
     vary_angle: float = _opt(
         0.0, "degrees: every generation turns each training scene's lights and targets "
         "about the creature's start by its own angle drawn from [-this, +this], the same "
@@ -343,6 +349,9 @@ def _check(s: EvolutionSettings, source: str) -> None:
     if not 0.0 < s.steering_side_min <= s.steering_side_max < 180.0:
         bad("steering_side_min", "steering_side_min and steering_side_max must satisfy "
             f"0 < min <= max < 180, got {s.steering_side_min} and {s.steering_side_max}")
+    if not 0.0 < s.approach_side_min <= s.approach_side_max < 180.0:
+        bad("approach_side_min", "approach_side_min and approach_side_max must satisfy "
+            f"0 < min <= max < 180, got {s.approach_side_min} and {s.approach_side_max}")
     pitch = (s.switch_eye_pitch_min, s.switch_eye_pitch_max)
     if (pitch[0] is None) != (pitch[1] is None) or (
             pitch[0] is not None and not -90.0 <= pitch[0] <= pitch[1] <= 90.0):

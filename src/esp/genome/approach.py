@@ -17,6 +17,11 @@ same creature passed 3 to 6; eyes at +-60 passed at most 7 (thresholds up to 0.9
 about 27 degrees), and at +-30 thresholds for 27 or 46 degrees 7 to 9. So the eyes look
 ahead, and the creature walks on while the light is well inside its view.
 EvolutionSettings.approach_networks puts such guesses into generation 0.
+
+With eyes that look behind (approach_side_min/_max over 90 degrees) the same network
+walks away: a light straight behind is seen alike by both eyes and the walking skill
+runs, a light off to one side or ahead (seen by neither) runs the steering skill, for
+RETREAT TURN FROM LIGHT.
 """
 
 from __future__ import annotations
@@ -36,12 +41,14 @@ NODES = 8                    # besides the two eye nodes
 
 def random_approach_network(rng: np.random.Generator, genome: Genome,
                             skills: tuple[str, str], frame: tuple[np.ndarray, float, int],
-                            limits: MorphologyLimits = DEFAULT_LIMITS) -> Genome:
+                            limits: MorphologyLimits = DEFAULT_LIMITS,
+                            sides: tuple[float, float] = SIDE_RANGE) -> Genome:
     """The creature with an approach network (module docstring): `skills` is (the
     steering skill, the walking skill), `frame` the built pose's (root rotation, heading
-    angle, locomotion axis) that places the eyes. The creature unchanged if it lacks a
-    skill or has no room for two eyes and the nodes."""
-    genome, eyes = grow_mirrored_eyes(rng, genome, skills, frame, SIDE_RANGE, NODES, limits)
+    angle, locomotion axis) that places the eyes, `sides` how far either side of the
+    heading they look, in degrees. The creature unchanged if it lacks a skill or has no
+    room for two eyes and the nodes."""
+    genome, eyes = grow_mirrored_eyes(rng, genome, skills, frame, sides, NODES, limits)
     if eyes is None:
         return genome
     sigma = {k.name: k.sigma for k in genome.skills}
