@@ -271,8 +271,10 @@ def cmd_show(args: argparse.Namespace) -> int:
 
 # A stage's champions as the store keeps them: the best of its last generation (validated
 # where the stage validates), the one a syllabus run went on with, and that one with its
-# skill encapsulated (scored with its sigma at 1).
-CHAMPION_KINDS = ("best", "picked", "encapsulated")
+# skill encapsulated (scored with its sigma at 1), and where every attempt at a skill
+# missed its target, the best scored again on the attempts' common scenes
+# (esp.method.attempts).
+CHAMPION_KINDS = ("best", "picked", "encapsulated", "compared")
 
 
 def _setting_text(value) -> str:

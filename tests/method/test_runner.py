@@ -9,9 +9,18 @@ import pytest
 
 from esp.evolve.executors import SerialExecutor
 from esp.genome.codec import load_genome
-from esp.method.runner import RunPlan, create_run, pick, run_syllabus, stage_name
+from esp.method.attempts import CHOICE_DRAWS, choice_requests
+from esp.method.runner import (
+    RunPlan,
+    create_run,
+    pick,
+    run_syllabus,
+    stage_name,
+    stage_settings,
+)
 from esp.method.syllabus import load_syllabus
 from esp.store.db import RunStore
+from esp.tasks.evaluate import evaluate
 
 TINY = {"population": 4, "generations": 2, "workers": 1,
         "task_params": {"duration": 0.5, "settle": 0.2}}
@@ -70,6 +79,29 @@ def test_a_missed_target_is_retried_and_the_best_attempt_goes_on(tmp_path):
         names = [s["name"] for s in store.stages()]
     assert names == [stage_name(k, a) for k in ("FORWARD LOCOMOTION", "LEFT TURN",
                                                  "RIGHT TURN") for a in (1, 2)]
+
+
+def test_attempts_that_all_miss_are_compared_on_one_common_set_of_scenes(tmp_path):
+    p = plan(o={"target_fitness": 5.0, "validate_angle": 30.0})
+    run(tmp_path / "run", p)
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        ids = {s["name"]: s["id"] for s in store.stages()}
+        first, second = ids["FORWARD LOCOMOTION"], ids["FORWARD LOCOMOTION (attempt 2)"]
+        compared = {a: store.champion(i, "compared")[1] for a, i in ((1, first), (2, second))}
+        picked = store.champion(first, "picked") or store.champion(second, "picked")
+        best = {a: store.champion(i, "best")[1] for a, i in ((1, first), (2, second))}
+    # the set: the task's own scenes and CHOICE_DRAWS validation draws, seeded alike for
+    # both attempts (the skill's attempt-0 seed), not each attempt's own validation
+    requests = choice_requests(stage_settings(p, 0, 0))
+    assert len(requests) == 1 + CHOICE_DRAWS
+    assert len({r.seed for r in requests}) == len(requests)
+    assert all(r.variation == (30.0, 0.0, 0.0, 0.0) for r in requests[1:])
+    for a in (1, 2):
+        assert compared[a].genome == best[a].genome
+        again = [evaluate(best[a].genome, r).fitness for r in requests]
+        assert compared[a].fitness == pytest.approx(sum(again) / len(again), abs=1e-12)
+    winner = max((1, 2), key=lambda a: (compared[a].fitness, -a))
+    assert picked[1].genome == best[winner].genome
 
 
 def test_resume_mid_stage_gives_exactly_the_uninterrupted_result(tmp_path):

@@ -68,7 +68,8 @@ def check_task(settings: EvolutionSettings, source: str = "<settings>") -> None:
         task.parse_params(settings.params_at(stage.from_generation), source)
 
 
-def _call(fn: EvaluateFn, item: tuple[dict, EvalRequest]) -> Evaluation:
+def call_evaluate(fn: EvaluateFn, item: tuple[dict, EvalRequest]) -> Evaluation:
+    """fn(genome, request) for one (genome, request) pair: what executors map over."""
     return fn(*item)
 
 
@@ -142,7 +143,7 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
                               seed=generation_seed(settings.seed, generation) if varied
                               else request_seed, variation=settings.variation)
         eval_began = time.perf_counter()
-        results = executor.map(partial(_call, evaluate_fn),
+        results = executor.map(partial(call_evaluate, evaluate_fn),
                                [(candidates[i].genome, request) for i in todo])
         eval_time = time.perf_counter() - eval_began
         kill_point("evaluated")
@@ -212,7 +213,7 @@ def _validated(settings: EvolutionSettings, population: Sequence[Individual],
                              seed=validation_seed(settings.seed, d),
                              variation=settings.validation)
                  for d in range(1, VALIDATION_DRAWS)]
-    results = executor.map(partial(_call, evaluate_fn),
+    results = executor.map(partial(call_evaluate, evaluate_fn),
                            [(population[i].genome, r) for i in ranked for r in requests])
     scores = [0.0 if isinstance(r, Lost) or not math.isfinite(r.fitness) else float(r.fitness)
               for r in results]

@@ -5,9 +5,10 @@ generation 0 is the previous stage's chosen creature plus mutants of it made und
 stage's Permissions (the first stage starts from random creatures, or from a given
 one). A stage with a target fitness that it misses is tried again, as a fresh evolution
 with its own seed, up to `attempts` times; if every attempt misses, the best attempt goes
-on. Its champion (or, with pick "ask", the candidate a person picks with `esp pick`) is
-encapsulated (esp.method.encapsulate) and seeds the next stage. After the first skill whose task is
-`forward`, the locomotion direction is measured (esp.method.control).
+on, compared with the others on one common set of scenes (esp.method.attempts). Its
+champion (or, with pick "ask", the candidate a person picks with `esp pick`) is
+encapsulated (esp.method.encapsulate) and seeds the next stage. After the first skill
+whose task is `forward`, the locomotion direction is measured (esp.method.control).
 
 Everything lives in the run database, so `esp resume` continues from any point, mid-stage
 included. Stage rows are named after the skill ("LEFT TURN", then "LEFT TURN (attempt 2)",
@@ -28,12 +29,13 @@ from typing import Any
 import numpy as np
 
 from esp.errors import RunError
-from esp.evolve.loop import EvolutionResult, evolve
+from esp.evolve.loop import evolve
 from esp.evolve.population import Variation, eval_seed
 from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_to_dict
 from esp.genome.codec import genome_from_dict, genome_to_dict, save_genome
 from esp.genome.mutate import Permissions
 from esp.genome.types import Genome
+from esp.method.attempts import chosen_attempt
 from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
 from esp.method.encapsulate import copy_skill, encapsulate
 from esp.method.syllabus import (
@@ -250,13 +252,6 @@ def candidates_dir(folder: Path, skill: str) -> Path:
     return folder / "picks" / slug(skill)
 
 
-def _chosen_attempt(results: Sequence[tuple[int, EvolutionResult]]) -> int:
-    for a, r in results:
-        if r.reached_target:
-            return a
-    return max(results, key=lambda ar: (ar[1].champion.fitness, -ar[0]))[0]
-
-
 def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                  on_generation: Callable | None = None,
                  on_stage: Callable[[str, int], Any] | None = None) -> Outcome:
@@ -278,12 +273,12 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                                        _rivals(syllabus, skill.name),
                                        _users(plan, skill.name))
         results = []
+        evaluate_fn = stage_evaluate(skill, syllabus, plan.plugins)
         for a in range(1, skill.attempts + 1):
             settings = stage_settings(plan, i, a)
             if on_stage is not None:
                 on_stage(stage_name(skill.name, a), settings.generations)
-            result = evolve(settings, executor=executor,
-                            evaluate_fn=stage_evaluate(skill, syllabus, plan.plugins),
+            result = evolve(settings, executor=executor, evaluate_fn=evaluate_fn,
                             store=store, stage=stage_name(skill.name, a),
                             variation=Variation(permissions=permissions(skill, syllabus)),
                             seeds=_stage_seeds(seed_doc, skill, syllabus),
@@ -291,9 +286,14 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             results.append((a, result))
             if result.reached_target or settings.target_fitness is None:
                 break
-        attempt = _chosen_attempt(results)
+        stage_ids = {a: store.stage(stage_name(skill.name, a),
+                                    settings_to_dict(stage_settings(plan, i, a)))
+                     for a, _ in results}
+        attempt = chosen_attempt(results, store=store, stage_ids=stage_ids,
+                                 settings=stage_settings(plan, i, 0), executor=executor,
+                                 evaluate_fn=evaluate_fn)
         settings = stage_settings(plan, i, attempt)
-        stage_id = store.stage(stage_name(skill.name, attempt), settings_to_dict(settings))
+        stage_id = stage_ids[attempt]
         picked = store.champion(stage_id, "picked")
         if picked is None:
             if plan.pick == "ask":
