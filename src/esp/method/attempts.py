@@ -11,8 +11,7 @@ So every attempt's champion is scored again on one common set: the task's own sc
 and CHOICE_DRAWS draws of the stage's validation variation, seeded by the run and the
 skill but not the attempt, with the task parameters the stage ends on (after shaping).
 The highest mean goes on (ties: the earlier attempt). Each score is kept as the
-attempt's "compared" champion, so a resumed
-run reads it rather than running it again.
+attempt's "compared" champion, so a resumed run reads it rather than running it again.
 """
 
 from __future__ import annotations
