@@ -27,8 +27,8 @@ vary_friction f, every scene's floor friction is also multiplied by its own fact
 (seed 5's FORWARD LOCOMOTION walked 1.35 body lengths a second on floor 0.8 and 0.35 to
 0.59 on the held-out floors around it), and a varied stage's champion is then also
 picked on fresh floors. With vary_friction 0.25 the same seed's FORWARD passed 4 of 4
-held-out floors (1 of 4 on fixed floors); one seed so far, so the paper syllabus does
-not vary floors yet.
+held-out floors (1 of 4 on fixed floors), and seed 4's 4 of 4 (0 of 4 before), so the
+paper syllabus varies FORWARD LOCOMOTION's floors (not STRIKE's: no gain there).
 """
 
 from __future__ import annotations
