@@ -18,9 +18,9 @@ Measured (docs/results.md, "Scenario variation"): seed 1's MOVE TO LIGHT reached
 held-out lights varied against 28 of 36 on fixed scenes; TURN TO LIGHT, TURN FROM LIGHT
 and RETREAT did worse varied, and so did ATTACK while its switch eyes looked any way;
 with a switch eye that looks down, seed 1's ATTACK passed 15 of 27 held-out scenes varied
-against 10 of 27 fixed; and once TURN TO LIGHT started from steering networks, seeds 1
-and 5 passed 29 and 33 of 36 held-out lights varied against 23 and 28 fixed. So the
-paper syllabus varies TURN TO LIGHT's, MOVE TO LIGHT's and ATTACK's scenes.
+against 10 of 27 fixed; and once TURN TO LIGHT started from steering networks, seeds 1,
+4 and 5 passed 29, 35 and 33 of 36 held-out lights varied against 23, 18 and 28 fixed.
+So the paper syllabus varies TURN TO LIGHT's, MOVE TO LIGHT's and ATTACK's scenes.
 A scene with a lead-in walk (STRIKE's, a turn's `lead_in`) can instead walk longer
 by its own draw from [0, vary_lead_in] s: the paper syllabus does so for STRIKE and the two
 turns, which otherwise fit the state a few fixed walks leave the gait in. With
