@@ -73,6 +73,14 @@ def call_evaluate(fn: EvaluateFn, item: tuple[dict, EvalRequest]) -> Evaluation:
     return fn(*item)
 
 
+def score_of(result: Evaluation | Lost) -> float:
+    """An evaluation's fitness as a comparable number: 0 for a lost worker or a
+    non-finite score."""
+    if isinstance(result, Lost) or not math.isfinite(result.fitness):
+        return 0.0
+    return float(result.fitness)
+
+
 def _key(params: dict) -> str:
     return json.dumps(params, sort_keys=True)
 
@@ -215,8 +223,7 @@ def _validated(settings: EvolutionSettings, population: Sequence[Individual],
                  for d in range(1, VALIDATION_DRAWS)]
     results = executor.map(partial(call_evaluate, evaluate_fn),
                            [(population[i].genome, r) for i in ranked for r in requests])
-    scores = [0.0 if isinstance(r, Lost) or not math.isfinite(r.fitness) else float(r.fitness)
-              for r in results]
+    scores = [score_of(r) for r in results]
     means = [statistics.fmean(scores[k * len(requests):(k + 1) * len(requests)])
              for k in range(len(ranked))]
     pick = max(range(len(ranked)), key=lambda k: (means[k], -k))

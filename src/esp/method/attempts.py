@@ -16,13 +16,11 @@ attempt's "compared" champion, so a resumed run reads it rather than running it 
 
 from __future__ import annotations
 
-import math
 import statistics
 from collections.abc import Callable, Sequence
 from functools import partial
 
-from esp.evolve.executors import Lost
-from esp.evolve.loop import EvolutionResult, call_evaluate
+from esp.evolve.loop import EvolutionResult, call_evaluate, score_of
 from esp.evolve.population import eval_seed, validation_seed
 from esp.evolve.settings import EvolutionSettings
 from esp.store.db import RunStore
@@ -57,20 +55,13 @@ def chosen_attempt(results: Sequence[tuple[int, EvolutionResult]], *, store: Run
     scores = {}
     for a, _ in results:
         kept = store.champion(stage_ids[a], "compared")
-        if kept is None:
-            generation, best = store.champion(stage_ids[a], "best")
-            score = _mean_score(best.genome, choice_requests(settings), executor,
-                                evaluate_fn)
-            store.set_champion(stage_ids[a], "compared", generation, best.index,
-                               best.genome, score)
-            kept = store.champion(stage_ids[a], "compared")
-        scores[a] = kept[1].fitness
+        if kept is not None:
+            scores[a] = kept[1].fitness
+            continue
+        generation, best = store.champion(stage_ids[a], "best")
+        found = executor.map(partial(call_evaluate, evaluate_fn),
+                             [(best.genome, r) for r in choice_requests(settings)])
+        scores[a] = statistics.fmean(score_of(r) for r in found)
+        store.set_champion(stage_ids[a], "compared", generation, best.index, best.genome,
+                           scores[a])
     return max(scores, key=lambda a: (scores[a], -a))
-
-
-def _mean_score(genome: dict, requests: Sequence[EvalRequest], executor,
-                evaluate_fn) -> float:
-    results = executor.map(partial(call_evaluate, evaluate_fn), [(genome, r) for r in requests])
-    return statistics.fmean(
-        0.0 if isinstance(r, Lost) or not math.isfinite(r.fitness) else float(r.fitness)
-        for r in results)
