@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
-from wiring import new_eyes, node_outputs, sigma_id
+from wiring import eye_side, new_eyes, node_outputs, sigma_id
 
 from esp.evolve.population import Variation, built_frame, initial_population
 from esp.evolve.settings import EvolutionSettings
@@ -45,9 +44,7 @@ def test_two_mirrored_forward_eyes_and_only_the_two_sigmas_rewired(seed):
     assert grown.skills == STEERER.skills and grown.muscles == STEERER.muscles
     eyes = new_eyes(STEERER, grown)
     assert len(eyes) == 2 and all(p.segment == STEERER.root for p in eyes)
-    world = [rotation @ np.asarray(p.direction) for p in eyes]
-    left, right = (math.degrees(math.remainder(math.atan2(w[1], w[0]) - heading, math.tau))
-                   for w in world)
+    left, right = (eye_side(p, rotation, heading) for p in eyes)
     lo, hi = approach.SIDE_RANGE
     assert lo <= left <= hi and right == pytest.approx(-left)
     old = {n.id: n for n in STEERER.brain}
@@ -142,8 +139,5 @@ def test_the_stage_settings_put_approach_eyes_behind_for_walking_away():
              if i.origin == "approach"]
     assert len(grown) == 2
     for g in grown:
-        sides = sorted(math.degrees(math.remainder(math.atan2(w[1], w[0]) - heading,
-                                                   math.tau))
-                       for w in (rotation @ np.asarray(p.direction)
-                                 for p in new_eyes(STEERER, g)))
+        sides = sorted(eye_side(p, rotation, heading) for p in new_eyes(STEERER, g))
         assert sides == pytest.approx([-140.0, 140.0])

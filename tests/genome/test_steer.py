@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from wiring import new_eyes, sigma_id, sigma_outputs
+from wiring import eye_side, new_eyes, sigma_id, sigma_outputs
 
 from esp.evolve.population import Variation, built_frame, initial_population
 from esp.evolve.settings import EvolutionSettings
@@ -121,12 +121,8 @@ def test_steering_eyes_can_look_behind(sides):
     for seed in range(4):
         steered = random_steering_network(np.random.default_rng(seed), WALKER, TURNS, frame,
                                           sides=sides)
-        left, right = (rotation @ np.asarray(p.direction)
-                       for p in new_eyes(WALKER, steered))
-        side = math.degrees(math.remainder(math.atan2(left[1], left[0]) - heading, math.tau))
+        side, other = (eye_side(p, rotation, heading) for p in new_eyes(WALKER, steered))
         assert sides[0] - 1e-6 <= side <= sides[1] + 1e-6
-        other = math.degrees(math.remainder(math.atan2(right[1], right[0]) - heading,
-                                            math.tau))
         assert other == pytest.approx(-side)
 
 
@@ -142,6 +138,5 @@ def test_the_stage_settings_choose_where_steering_eyes_look():
     assert len(steered) == 2
     for individual in steered:
         grown = genome_from_dict(individual.genome, "<test>")
-        w = rotation @ np.asarray(new_eyes(WALKER, grown)[0].direction)
-        assert abs(math.degrees(math.remainder(math.atan2(w[1], w[0]) - heading,
-                                               math.tau))) == pytest.approx(150.0)
+        assert abs(eye_side(new_eyes(WALKER, grown)[0], rotation, heading)) == \
+            pytest.approx(150.0)

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
+
 from esp.brain.compile import compile_brain
 from esp.brain.reference import ReferenceBrain
 from esp.genome.sync import phenotype_refs
@@ -14,6 +18,13 @@ def sigma_id(genome, name):
 def new_eyes(before, after):
     old = {p.id for p in before.photoreceptors}
     return [p for p in after.photoreceptors if p.id not in old]  # left eye first
+
+
+def eye_side(eye, rotation, heading):
+    """Degrees from the locomotion heading (counter-clockwise, -180..180) at which a root
+    eye looks in the built pose (`rotation`: the root's rotation matrix)."""
+    w = np.asarray(rotation) @ np.asarray(eye.direction)
+    return math.degrees(math.remainder(math.atan2(w[1], w[0]) - heading, math.tau))
 
 
 def sigma_outputs(genome, eyes, readings, names):
