@@ -105,6 +105,28 @@ def test_striking_on_the_spot_earns_nothing_and_is_penalised_in_the_dark():
     assert dark["score"] == -0.5 and ev.fitness == 0.0
 
 
+def test_miss_lengths_scores_an_impact_by_body_lengths_from_the_disc():
+    # The paddler stomps (1.05 body weights) a step after the start, 1.5 body lengths
+    # from a disc 1 m ahead: the paper's score is a sliver of the start distance.
+    front = [target_scenario(FightParams(duration=2.0), "disc", 0.0, distance=1.0)]
+    params = {"duration": 2.0, "impact_ratio": 1.05}
+
+    def scored(**extra):
+        ev = evaluate_genome(creatures.paddler(), EvalRequest(
+            task="attack", params={**params, **extra}), scenarios=front)
+        return ev.details["scenarios"][0]
+
+    plain = scored()
+    d0, d_hit = plain["start_distance"], plain["impact_distance"]
+    length = d_hit / plain["impact_body_lengths"]
+    assert 0.0 < d_hit < d0 and plain["score"] > 0.0
+    assert scored(miss_lengths=2.0 * d0 / length)["score"] == plain["score"]  # d0 nearer
+    assert scored(miss_lengths=1.0)["score"] == 0.0  # 1.5 body lengths out: a miss
+    between = (d_hit + d0) / 2
+    assert scored(miss_lengths=between / length)["score"] == pytest.approx(
+        1.0 - d_hit / between)
+
+
 def test_approach_credit_shapes_attack_by_paying_for_coming_closer_without_a_strike():
     from esp.genome.codec import load_genome
 

@@ -13,7 +13,8 @@ measured physics step whose floor force, averaged over 50 ms (esp.sim.rollout), 
 the creature's impact level max(impact_ratio, gait_peak + impact_margin) W: the blow of
 a full-marks STRIKE, above anything its gaits press (genome.gait_peak, measured before
 STRIKE; without it, impact_ratio alone).
-    score    = clip(1 - d_impact / d0, 0, 1)     d0 at the start; without an impact
+    score    = clip(1 - d_impact / d0, 0, 1)     d0 at the start (with miss_lengths m > 0,
+               min(d0, m L): an impact m body lengths out earns nothing); without an impact
                approach_credit * clip(1 - d_closest / d0, 0, 1) (0 by default: shaping
                may set it for early generations, so approaching pays before striking does)
     passive  a scenario scores 0 if the slack twin (muscles off) reaches such an impact
@@ -80,7 +81,11 @@ class FightParams:
     an impact must reach, when that is above impact_ratio (ATTACK).
     distance_spread: s > 0 places each target at distance * (1 + s * k), k from
     ATTACK_SPREAD / RETREAT_SPREAD / FIGHT_SPREAD per direction, so that when to strike
-    has to come from what the creature sees, not from how long it has walked."""
+    has to come from what the creature sees, not from how long it has walked.
+    miss_lengths: body lengths from the target at which an impact scores 0, where that
+    is nearer than the start (0: the start distance always, so a blow 2 body lengths
+    short of a far disc still earns most of its worth; the held-out criterion is one
+    body length, whatever the disc's distance) (ATTACK, FIGHT OR FLIGHT's disc)."""
 
     duration: float = 12.0
     settle: float = 1.0
@@ -93,6 +98,7 @@ class FightParams:
     approach_credit: float = 0.0
     impact_margin: float = 0.5
     distance_spread: float = 0.0
+    miss_lengths: float = 0.0
 
 
 def impact_level(params, genome) -> float:
@@ -149,7 +155,8 @@ def attack_score(params, scenario, result, built, twins) -> tuple[float, dict]:
     d0 = edge_distance(result.settled_com, scenario, result)
     d_hit = (None if result.impact_step is None
              else edge_distance(result.impact_com, scenario, result))
-    fitness = 0.0 if passive else attack_fitness(d_hit, d0)
+    scale = min(d0, params.miss_lengths * length) if params.miss_lengths > 0 else d0
+    fitness = 0.0 if passive else attack_fitness(d_hit, scale)
     if d_hit is None and params.approach_credit > 0 and not passive:
         start = measured(result, scenario.settle)
         closest = min(edge_distance(c, scenario, result) for c in np.asarray(result.com)[start:])
