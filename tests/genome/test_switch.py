@@ -112,10 +112,58 @@ def test_a_pitched_switch_grows_a_new_eye_at_that_pitch_and_a_level_in_range(see
     assert 0.7 <= level <= 0.9
 
 
-def test_a_stage_asking_for_pitched_switch_eyes_gets_them_in_generation_zero():
+def _heading(rotation, direction) -> float:
+    """World angle in degrees of a root-frame direction's horizontal part, built pose."""
+    world = rotation @ np.asarray(direction)
+    return float(np.degrees(np.arctan2(world[1], world[0])))
+
+
+def _readings(genome, lit):
+    """Outputs of the two skills' sigma nodes after each of 6 brain steps, the eyes
+    whose node ids are in `lit` reading 1, every other eye 0."""
+    muscles, receptors = phenotype_refs(genome)
+    spec = compile_brain(genome, muscles, receptors)
+    brain = ReferenceBrain(spec, 0.005)
+    refs = {n.ref for n in genome.brain if n.id in lit}
+    values = [1.0 if r in refs else 0.0 for r in receptors]
+    rows = [spec.row(_sigma(genome, name)) for name in PAIR]
+    for step in range(6):
+        new = brain.step(step, [0.5] * len(muscles), values)
+    return tuple(new[r] for r in rows)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_paired_switch_has_two_mirrored_eyes_and_either_one_switches(seed):
+    rotation, heading, _ = built_frame(CREATURE, DEFAULT_LIMITS)
+    switched = random_switch_network(np.random.default_rng(seed), CREATURE, PAIR,
+                                     eye_pitch=(-50.0, -40.0, rotation),
+                                     eye_sides=(45.0, 60.0, heading), levels=(0.8, 0.9))
+    validate(switched)
+    new_eyes = [p for p in switched.photoreceptors if p not in CREATURE.photoreceptors]
+    assert len(new_eyes) == 2
+    pitches = [_pitch(rotation, e.direction) for e in new_eyes]
+    assert -50.0 - 1e-6 <= pitches[0] <= -40.0 + 1e-6
+    assert pitches[1] == pytest.approx(pitches[0])
+    sides = [(_heading(rotation, e.direction) - np.degrees(heading) + 180.0) % 360.0 - 180.0
+             for e in new_eyes]
+    assert 45.0 - 1e-6 <= sides[0] <= 60.0 + 1e-6 and sides[1] == pytest.approx(-sides[0])
+    eye_nodes = [n.id for n in switched.brain if n.type == "photoreceptor"
+                 and n.ref.gene in {e.id for e in new_eyes}]
+    dark = _readings(switched, set())
+    assert sorted(dark) == [0.0, 1.0]
+    for eye in eye_nodes:  # either eye alone hands over to the other skill
+        assert _readings(switched, {eye}) == dark[::-1]
+    # the creature's own eyes do not
+    assert _readings(switched, {n.id for n in CREATURE.brain
+                                if n.type == "photoreceptor"}) == dark
+
+
+@pytest.mark.parametrize("sides, new_eyes", [((None, None), 1), ((45.0, 60.0), 2)])
+def test_a_stage_asking_for_pitched_switch_eyes_gets_them_in_generation_zero(sides, new_eyes):
     seed = genome_to_dict(CREATURE)
     settings = EvolutionSettings(population=7, switch_networks=0.5, switch_eye_pitch_min=-70.0,
-                                 switch_eye_pitch_max=-50.0, switch_level_min=0.8,
+                                 switch_eye_pitch_max=-50.0, switch_eye_side_min=sides[0],
+                                 switch_eye_side_max=sides[1], switch_level_min=0.8,
                                  switch_level_max=0.9)
     variation = Variation(permissions=Permissions(body=False, muscles=False, uses=PAIR))
     rotation = built_frame(CREATURE, DEFAULT_LIMITS)[0]
@@ -124,5 +172,6 @@ def test_a_stage_asking_for_pitched_switch_eyes_gets_them_in_generation_zero():
     assert len(grown) == 3
     for individual in grown:
         eyes = individual.genome["photoreceptors"][len(CREATURE.photoreceptors):]
-        assert len(eyes) == 1
-        assert -70.0 - 1e-6 <= _pitch(rotation, eyes[0]["direction"]) <= -50.0 + 1e-6
+        assert len(eyes) == new_eyes
+        for eye in eyes:
+            assert -70.0 - 1e-6 <= _pitch(rotation, eye["direction"]) <= -50.0 + 1e-6

@@ -93,18 +93,22 @@ class Variation:
     # degrees above the horizontal of a switch network's new eye (None: any direction),
     # and its threshold's range, for Variation.switch
     switch_pitch: tuple[float, float] | None = None
+    # degrees either side of the locomotion heading of a switch's two eyes (None: one)
+    switch_sides: tuple[float, float] | None = None
     switch_levels: tuple[float, float] = SWITCH_LEVELS
 
     def with_settings(self, settings: EvolutionSettings) -> Variation:
         """These operators with a stage's mutation rates, steering and approach eye
         sides and switch eye pitch and levels."""
         pitch = (settings.switch_eye_pitch_min, settings.switch_eye_pitch_max)
+        sides = (settings.switch_eye_side_min, settings.switch_eye_side_max)
         return replace(self, rates=settings.mutation,
                        steering_sides=(settings.steering_side_min,
                                        settings.steering_side_max),
                        approach_sides=(settings.approach_side_min,
                                        settings.approach_side_max),
                        switch_pitch=None if pitch[0] is None else pitch,
+                       switch_sides=None if sides[0] is None else sides,
                        switch_levels=(settings.switch_level_min, settings.switch_level_max))
 
     def random(self, rng: np.random.Generator) -> dict:
@@ -123,12 +127,16 @@ class Variation:
     def switch(self, genome: dict, rng: np.random.Generator) -> dict:
         """The genome with a random switch between the two skills the stage uses."""
         g = _decode(genome)
-        pitch = None
+        pitch = sides = None
         if self.switch_pitch is not None:
-            pitch = (*self.switch_pitch, built_frame(g, self.limits)[0])
+            rotation, heading, _ = built_frame(g, self.limits)
+            pitch = (*self.switch_pitch, rotation)
+            if self.switch_sides is not None:
+                sides = (*self.switch_sides, heading)
         g = random_switch_network(rng, g, tuple(self.permissions.uses), limits=self.limits,
                                   new_eyes=self.permissions.photoreceptors,
-                                  eye_pitch=pitch, levels=self.switch_levels)
+                                  eye_pitch=pitch, eye_sides=sides,
+                                  levels=self.switch_levels)
         return _plain(genome_to_dict(g))
 
     @property

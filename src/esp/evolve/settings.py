@@ -73,6 +73,13 @@ class EvolutionSettings:
         "esp.genome.switch)", cli=True)
     switch_eye_pitch_max: float | None = _opt(
         None, "degrees: ... and at most this far (set both or neither)", cli=True)
+    switch_eye_side_min: float | None = _opt(
+        None, "degrees: with switch_eye_pitch_min/_max, a switch network has two new eyes "
+        "at that pitch, at least this far either side of the locomotion heading, and "
+        "switches when either reads over its level (default: one eye at a random "
+        "heading)", cli=True)
+    switch_eye_side_max: float | None = _opt(
+        None, "degrees: ... and at most this far (set both or neither)", cli=True)
     switch_level_min: float = _opt(
         0.05, "a switch network's threshold on its eye is at least this", cli=True)
     switch_level_max: float = _opt(
@@ -358,6 +365,15 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("switch_eye_pitch_min", "switch_eye_pitch_min and switch_eye_pitch_max must "
             f"both be set, with -90 <= min <= max <= 90, or neither; got {pitch[0]} and "
             f"{pitch[1]}")
+    sides = (s.switch_eye_side_min, s.switch_eye_side_max)
+    if (sides[0] is None) != (sides[1] is None) or (
+            sides[0] is not None and not 0.0 <= sides[0] <= sides[1] <= 180.0):
+        bad("switch_eye_side_min", "switch_eye_side_min and switch_eye_side_max must "
+            f"both be set, with 0 <= min <= max <= 180, or neither; got {sides[0]} and "
+            f"{sides[1]}")
+    if sides[0] is not None and pitch[0] is None:
+        bad("switch_eye_side_min", "a switch network's two eyes need a pitch: set "
+            "switch_eye_pitch_min and switch_eye_pitch_max too")
     if not 0.0 <= s.switch_level_min <= s.switch_level_max <= 1.0:
         bad("switch_level_min", "switch_level_min and switch_level_max must satisfy "
             f"0 <= min <= max <= 1, got {s.switch_level_min} and {s.switch_level_max}")

@@ -25,6 +25,15 @@ where level eyes managed 12 at best; hand-set, such a switch passed 11 of 27 hel
 ATTACK scenes where the evolved level-eye switch passed 4 (docs/results.md). FIGHT OR
 FLIGHT's eye looks up instead: the stack's upper lights are in its view, the disc's
 hardly (hand-set at 60 degrees up it fled 8 of 8 held-out stacks).
+
+One eye's reading also depends on the disc's bearing, and an approach does not always
+end with the disc straight ahead. With `eye_sides` the switch has two new eyes at the
+pitch, mirrored `side` degrees either side of the locomotion heading, each with its own
+threshold at the level, and switches when either reads over it (their sum, then the
+latch). On seed 4's ATTACK start creature (runs driven by MOVE TO LIGHT, 24 held-out
+discs) the first frame either of a pair 40 to 50 degrees down and 45 to 60 degrees
+aside read over 0.85 to 0.925 was within a body length of the disc 22 or 23 times; the
+best single eye, 21 (docs/results.md).
 """
 
 from __future__ import annotations
@@ -48,29 +57,43 @@ def random_switch_network(rng: np.random.Generator, genome: Genome, skills: tupl
                           limits: MorphologyLimits = DEFAULT_LIMITS,
                           new_eyes: bool = True,
                           eye_pitch: tuple[float, float, np.ndarray] | None = None,
+                          eye_sides: tuple[float, float, float] | None = None,
                           levels: tuple[float, float] = LEVEL_RANGE) -> Genome:
     """The creature with a switch between two learned skills (module docstring): an eye
     (a new one on the root facing a random way, when `new_eyes` and the limits allow,
     else one it has), threshold (level drawn from `levels`), maybe a latch, and the
     switch into one skill's sigma node, its complement into the other's. `eye_pitch`:
     (lowest, highest pitch in degrees, the built pose's root rotation matrix): the eye
-    is a new one at such a pitch whenever it can be. The creature unchanged if it has no
-    eye to use or no room for the nodes."""
+    is a new one at such a pitch whenever it can be. `eye_sides` (with `eye_pitch`):
+    (fewest, most degrees either side of the heading, the locomotion heading's world
+    angle in radians): two such eyes, mirrored about the heading, either one switching
+    (module docstring); a single eye where there is no room for two. The creature
+    unchanged if it has no eye to use or no room for the nodes."""
     sigma = {k.name: k.sigma for k in genome.skills}
-    # room for an eye node, a threshold, a latch and a complement
+    pair = eye_pitch is not None and eye_sides is not None and new_eyes
+    # room for the eye nodes, a threshold each, their sum, a latch and a complement
     if not all(name in sigma for name in skills) or \
-            grown_brain_nodes(genome.brain) + 4 > limits.max_brain_nodes:
+            grown_brain_nodes(genome.brain) + (7 if pair else 4) > limits.max_brain_nodes:
         return genome
-    if eye_pitch is None:
-        genome, eye = _an_eye(rng, genome, limits, new_eyes)
-    else:
-        genome, eye = _a_pitched_eye(rng, genome, limits, new_eyes, eye_pitch)
-    if eye is None:
-        return genome
+    eyes: tuple[int, ...] | None = None
+    if pair:
+        genome, eyes = _a_pitched_pair(rng, genome, limits, eye_pitch, eye_sides)
+    if eyes is None:
+        if eye_pitch is None:
+            genome, eye = _an_eye(rng, genome, limits, new_eyes)
+        else:
+            genome, eye = _a_pitched_eye(rng, genome, limits, new_eyes, eye_pitch)
+        if eye is None:
+            return genome
+        eyes = (eye,)
     nid = genome.next_id()
     level = float(rng.uniform(*levels))
-    nodes = [BrainNode(id=nid, type="threshold", params={"level": level}, inputs=(eye,))]
+    nodes = [BrainNode(id=nid + k, type="threshold", params={"level": level}, inputs=(e,))
+             for k, e in enumerate(eyes)]
     switch = nid
+    if len(eyes) == 2:
+        nodes.append(BrainNode(id=nid + 2, type="sum", inputs=(nid, nid + 1)))
+        nid = switch = nid + 2
     if rng.random() < LATCH_PROBABILITY:
         nodes.append(BrainNode(id=nid + 1, type="sum", inputs=(nid, nid + 1)))
         switch = nid + 1
@@ -105,14 +128,42 @@ def _a_pitched_eye(rng: np.random.Generator, genome: Genome, limits: MorphologyL
     low, high, rotation = eye_pitch
     pitch = math.radians(float(rng.uniform(low, high)))
     heading = float(rng.uniform(-math.pi, math.pi))
-    world = np.array([math.cos(pitch) * math.cos(heading),
-                      math.cos(pitch) * math.sin(heading), math.sin(pitch)])
     if new_eyes and len(genome.photoreceptors) < limits.max_photoreceptors:
-        local = np.asarray(rotation).T @ world
-        grown, eye = grow_eye(genome, tuple(float(x) for x in local), limits.max_segments)
+        grown, eye = grow_eye(genome, _world_to_root(rotation, pitch, heading),
+                              limits.max_segments)
         if eye is not None:
             return grown, eye
     return _an_eye_it_has(rng, genome)
+
+
+def _world_to_root(rotation: np.ndarray, pitch: float, heading: float) -> tuple:
+    """Root-frame direction of a world direction `pitch` rad above the horizontal at
+    world angle `heading` rad, in the built pose whose root rotation is `rotation`."""
+    world = np.array([math.cos(pitch) * math.cos(heading),
+                      math.cos(pitch) * math.sin(heading), math.sin(pitch)])
+    return tuple(float(x) for x in np.asarray(rotation).T @ world)
+
+
+def _a_pitched_pair(rng: np.random.Generator, genome: Genome, limits: MorphologyLimits,
+                    eye_pitch: tuple[float, float, np.ndarray],
+                    eye_sides: tuple[float, float, float]
+                    ) -> tuple[Genome, tuple[int, int] | None]:
+    """(genome, the node ids of two new eyes on the root at one pitch, mirrored about
+    the locomotion heading); (genome unchanged, None) without room for both."""
+    low, high, rotation = eye_pitch
+    fewest, most, heading = eye_sides
+    if len(genome.photoreceptors) + 2 > limits.max_photoreceptors:
+        return genome, None
+    pitch = math.radians(float(rng.uniform(low, high)))
+    side = math.radians(float(rng.uniform(fewest, most)))
+    grown, eyes = genome, []
+    for angle in (heading + side, heading - side):
+        grown, eye = grow_eye(grown, _world_to_root(rotation, pitch, angle),
+                              limits.max_segments)
+        if eye is None:
+            return genome, None
+        eyes.append(eye)
+    return grown, (eyes[0], eyes[1])
 
 
 def _an_eye_it_has(rng: np.random.Generator, genome: Genome) -> tuple[Genome, int | None]:
