@@ -8,6 +8,7 @@ from pathlib import Path
 import creatures
 import pytest
 
+from esp.errors import InputError
 from esp.tasks.evaluate import EvalRequest, evaluate_genome
 from esp.tasks.fight import (
     ATTACK_ANGLES,
@@ -35,6 +36,25 @@ def test_an_impact_in_the_dark_costs_the_penalty():
     assert task.combine(params, [1.0, 0.5, 0.0, 0.5, -0.5]) == pytest.approx(0.0)
     assert task.combine(params, [1.0, 1.0, 1.0, 1.0, -0.5]) == pytest.approx(0.5)
     assert len(task.scenarios(params, None)) == len(ATTACK_ANGLES) + 1
+
+
+@pytest.mark.parametrize("n", [1, 4, 6, 8])
+def test_directions_spaces_the_lit_runs_evenly_with_mirror_sides_opposite(n):
+    params = get_task("attack").parse_params({"directions": n, "distance_spread": 0.3})
+    lit = [s for s in get_task("attack").scenarios(params, None) if not s.info.get("dark")]
+    angles = [s.info["angle"] for s in lit]
+    assert len(lit) == n and len(set(angles)) == n
+    steps = sorted((a % 360.0) for a in angles)
+    assert steps == pytest.approx([360.0 * k / n for k in range(n)])
+    far = {s.info["angle"]: s.info["distance"] > params.distance for s in lit}
+    for angle, is_far in far.items():
+        if -angle in far and angle not in (0.0, 180.0):
+            assert far[-angle] != is_far
+    pairs = get_task("fight_or_flight").scenarios(params, None)
+    assert len(pairs) == 2 * n
+    with pytest.raises(InputError) as err:
+        get_task("attack").parse_params({"directions": 2.5}, "syllabus.toml")
+    assert err.value.field == "directions" and err.value.source == "syllabus.toml"
 
 
 def test_retreat_fitness_by_hand():

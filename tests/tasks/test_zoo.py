@@ -68,7 +68,7 @@ def test_the_turns_creature_does_each_skill_alone(task, skill, check):
     assert same_figure(ev.fitness, meta("turns")["skills"][skill]["fitness"])
 
 
-def test_the_seed1_fighter_scores_its_recorded_fight_or_flight():
+def test_the_seed1_fighter_still_fights_or_flees():
     from esp.method.control import evaluate_driven
 
     genome = load_genome(ZOO / "seed1-fight.json")
@@ -76,7 +76,14 @@ def test_the_seed1_fighter_scores_its_recorded_fight_or_flight():
     ev = evaluate_driven(genome, EvalRequest(task=skill["task"], params=skill["params"]),
                          {"FIGHT OR FLIGHT": 1.0})
     assert ev.failure is None and [k.name for k in genome.skills][-1] == "FIGHT OR FLIGHT"
-    assert same_figure(ev.fitness, skill["fitness"])
+    # Not compared exactly: two machines that agree on every other zoo figure (same
+    # MuJoCo, same CPU maker, both backends alike on each) part on this one, 0.476 and
+    # 0.368 (2026-12-20): a run that chaos amplifies what the fingerprint does not see.
+    # What a watcher would see is checked instead: most discs struck, a stack fled.
+    discs = [s["score"] for s in ev.details["scenarios"] if s["scenario"].startswith("disc")]
+    stacks = [s["score"] for s in ev.details["scenarios"] if s["scenario"].startswith("stack")]
+    assert sum(d > 0.5 for d in discs) >= 3 and max(stacks) > 0.3
+    assert ev.fitness > 0.25
 
 
 

@@ -6,7 +6,8 @@ discs carry, placed at a relative angle from the creature's locomotion direction
 are horizontal, from the centre of mass to the target's edge (its centre less the disc
 radius).
 
-ATTACK (4 directions: ATTACK_ANGLES; a vulnerable disc `distance` away): "distance from
+ATTACK (4 directions: ATTACK_ANGLES, or `directions` n evenly spaced ones from the
+locomotion heading; a vulnerable disc `distance` away): "distance from
 the target when the first sufficiently strong ground impact occurs (with a penalty for
 producing such an impact when the scene contains no light)". An impact is the first
 measured physics step whose floor force, averaged over 50 ms (esp.sim.rollout), reaches
@@ -20,7 +21,7 @@ STRIKE; without it, impact_ratio alone).
     passive  a scenario scores 0 if the slack twin (muscles off) reaches such an impact
              after settling: then the body's own fall makes it
     dark     one more run with no light: an impact there costs `dark_penalty`
-    fitness  = max(0, mean(scores of the 4 lit runs) - dark_penalty * impact in the dark)
+    fitness  = max(0, mean(scores of the lit runs) - dark_penalty * impact in the dark)
 RETREAT (RETREAT_ANGLES, denser near the front; a dangerous stack `distance` away):
 "maximize its average distance from a light target", with the penalties of TURN FROM
 LIGHT for an initial wrong-direction move:
@@ -29,9 +30,9 @@ LIGHT for an initial wrong-direction move:
     wrong    = the wrong-way heading change of TURN FROM LIGHT in the first `early` s
     score    = clip(gain / (full_gain L) - wrong_weight (approach / L + wrong / (pi/2)), 0, 1)
     touching the stack destroys the creature: score 0.
-FIGHT OR FLIGHT (FIGHT_ANGLES, n = 4 directions; at each one run with the disc, scored as
-an ATTACK run, and one with the stack, scored as a RETREAT run): with f+ the mean over
-directions of the better of the two scores and f- the mean of the worse,
+FIGHT OR FLIGHT (FIGHT_ANGLES, n = 4 directions, or `directions`; at each one run with
+the disc, scored as an ATTACK run, and one with the stack, scored as a RETREAT run): with
+f+ the mean over directions of the better of the two scores and f- the mean of the worse,
     fitness  = (f+ + 2n f-) / (2n + 1)
 so one perfect worse-score is worth more than perfect better-scores everywhere.
 With distance_spread s > 0 (all three) the targets are not all `distance` away but
@@ -67,6 +68,15 @@ RETREAT_SPREAD = (0.0, 1.0, -1.0, -1.0, 1.0, 1.0, -1.0)
 FIGHT_SPREAD = ATTACK_SPREAD
 
 
+def spaced_directions(n: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """(angles, spread factors) of n directions 360 / n degrees apart from the heading:
+    ATTACK_ANGLES and ATTACK_SPREAD for n = 4; a direction on the left (0 to 180
+    degrees, 0 included) is the far one, its mirror image the near one."""
+    turns = [360.0 * k / n for k in range(int(n))]
+    angles = tuple(a - 360.0 if a > 180.0 else a for a in turns)
+    return angles, tuple(1.0 if a < 180.0 else -1.0 for a in turns)
+
+
 @dataclass(frozen=True, kw_only=True)
 class FightParams:
     """duration, settle: s. distance: m from the start to the target's centre.
@@ -85,7 +95,10 @@ class FightParams:
     miss_lengths: body lengths from the target at which an impact scores 0, where that
     is nearer than the start (0: the start distance always, so a blow 2 body lengths
     short of a far disc still earns most of its worth; the held-out criterion is one
-    body length, whatever the disc's distance) (ATTACK, FIGHT OR FLIGHT's disc)."""
+    body length, whatever the disc's distance) (ATTACK, FIGHT OR FLIGHT's disc).
+    directions: how many lit runs (ATTACK) or direction pairs (FIGHT OR FLIGHT), evenly
+    spaced (spaced_directions): the paper's 4, or more, so that one evaluation says more
+    about a creature than four discs can."""
 
     duration: float = 12.0
     settle: float = 1.0
@@ -99,6 +112,7 @@ class FightParams:
     impact_margin: float = 0.5
     distance_spread: float = 0.0
     miss_lengths: float = 0.0
+    directions: int = 4
 
 
 def impact_level(params, genome) -> float:
@@ -236,7 +250,7 @@ class Attack(_Targeted):
     twins = ("slack",)
 
     def scenarios(self, params, rng: np.random.Generator):
-        return spread_targets(params, "disc", ATTACK_ANGLES, ATTACK_SPREAD) + [
+        return spread_targets(params, "disc", *spaced_directions(params.directions)) + [
             dark_scenario(params)]
 
     def needs_twins(self, params, scenario, result) -> bool:
@@ -285,8 +299,8 @@ class FightOrFlight(_Targeted):
     twins = ("slack", "statue")
 
     def scenarios(self, params, rng: np.random.Generator):
-        discs = spread_targets(params, "disc", FIGHT_ANGLES, FIGHT_SPREAD)
-        stacks = spread_targets(params, "stack", FIGHT_ANGLES, FIGHT_SPREAD)
+        discs = spread_targets(params, "disc", *spaced_directions(params.directions))
+        stacks = spread_targets(params, "stack", *spaced_directions(params.directions))
         return [s for pair in zip(discs, stacks, strict=True) for s in pair]
 
     def needs_twins(self, params, scenario, result) -> bool:

@@ -109,6 +109,10 @@ class Task(ABC):
         if floors != int(floors) or floors < 3 or int(floors) % 2 == 0:
             raise InputError(source, "floors", f"must be an odd whole number of at least 3, "
                              f"got {floors!r}")
+        directions = getattr(params, "directions", 4)
+        if directions != int(directions) or directions < 1:
+            raise InputError(source, "directions", f"must be a whole number of at least 1, "
+                             f"got {directions!r}")
         return params
 
     @abstractmethod
