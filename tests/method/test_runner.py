@@ -202,6 +202,10 @@ def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
     assert at_disc["gait_peak"] == max(approach["gait_peak"], measure_gait_peak(
         walker, settings.params_at(0), 0, ("MOVE TO LIGHT",), users))
     assert at_disc["gait_peak"] >= approach["gait_peak"]
+    # ... with discs all round it, not only at ATTACK's four (esp.method.control)
+    from esp.method.control import GAIT_DIRECTIONS, _every_direction
+    assert _every_direction("attack", users[0][1])["directions"] == GAIT_DIRECTIONS
+    assert _every_direction("strike", settings.params_at(0)) == settings.params_at(0)
 
 
 def test_a_stage_with_copies_starts_from_the_creature_and_from_its_copy(tmp_path):

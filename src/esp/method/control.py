@@ -88,6 +88,11 @@ def locomotion_frame(times, com, root_quat, settle: float, window: float = 1.0
 
 
 GAIT_SECONDS = 10.0  # long enough for a gait's hardest step, not just its first ones
+# Directions a target task's approaches are measured at (its `directions`): seed 4's
+# MOVE TO LIGHT pressed 3.33 body weights at ATTACK's 4 discs and 3.94 at 16 (discs 45
+# degrees to its right among them), so at a level from 4 its approach steps counted as
+# blows there
+GAIT_DIRECTIONS = 16
 
 
 def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int = 0,
@@ -97,13 +102,15 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
     has) held at 1 alone: body weights, averaged over 50 ms, the largest over the strike
     task's floors for GAIT_SECONDS (`params` are STRIKE's) and over the scenarios of
     each (task, params) in `scenes` -- the tasks that will use the strike, whose light
-    or target an approach may walk at harder than it walks in the dark. None for a
-    creature with none of those skills or whose rollouts fail."""
+    or target an approach may walk at harder than it walks in the dark (targets at
+    GAIT_DIRECTIONS directions, where the task has `directions`). None for a creature
+    with none of those skills or whose rollouts fail."""
     from esp.tasks.registry import body_weight
 
     requests = [EvalRequest(task="strike", params={**dict(params or {}),
                                                    "duration": GAIT_SECONDS}, seed=seed)]
-    requests += [EvalRequest(task=task, params=dict(p), seed=seed) for task, p in scenes]
+    requests += [EvalRequest(task=task, params=_every_direction(task, p), seed=seed)
+                 for task, p in scenes]
     peaks = []
     for request in requests:
         _, _, scenarios, built, brain = prepare(genome, request)
@@ -117,6 +124,18 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
                     return None
                 peaks.append(float(result.max_floor_force) / body_weight(built))
     return max(peaks, default=None)
+
+
+def _every_direction(task: str, params: Mapping) -> dict:
+    """`params` with GAIT_DIRECTIONS directions for a task that has `directions`."""
+    import dataclasses
+
+    from esp.tasks.registry import get_task
+
+    names = {f.name for f in dataclasses.fields(get_task(task).Params)}
+    if "directions" not in names:
+        return dict(params)
+    return {**dict(params), "directions": max(GAIT_DIRECTIONS, params.get("directions", 0))}
 
 
 def trace_document(genome: Genome, request: EvalRequest, drive: Mapping[str, float] | None
