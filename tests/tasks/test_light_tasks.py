@@ -172,6 +172,30 @@ def test_drift_tolerance_pays_a_strike_on_the_spot_not_a_bounding_gait():
     assert kept["score"] < 0.25 * free["score"]
 
 
+def test_blow_tolerance_pays_a_blow_where_the_strike_began():
+    # seed 4's STRIKE lands its blow away from where it starts; the paddler has no blow
+    # ATTACK would count, so its reach is its whole travel.
+    from esp.method.control import evaluate_driven
+
+    striker = load_genome(Path(__file__).parents[2] / "zoo" / "seed4-fight" / "06-strike.json")
+
+    def run(genome, tolerance, drive=None):
+        request = EvalRequest(task="strike", params={"duration": 3.0, "blows": 1,
+                                                     "blow_tolerance": tolerance})
+        ev = (evaluate_driven(genome, request, drive) if drive
+              else evaluate_genome(genome, request))
+        assert ev.failure is None, ev.failure
+        return ev.details["scenarios"][0]
+
+    free, kept = run(striker, 0.0, {"STRIKE": 1.0}), run(striker, 0.5, {"STRIKE": 1.0})
+    assert free["score"] > 0.5 and free["blow_reach_body_lengths"] > 0.0
+    assert kept["blow_reach_body_lengths"] == free["blow_reach_body_lengths"]
+    assert kept["score"] == pytest.approx(free["score"] * keep_factor(
+        free["blow_reach_body_lengths"], 0.5))
+    none = run(creatures.paddler(), 0.5)
+    assert none["blow_reach_body_lengths"] == none["drift_body_lengths"]
+
+
 def test_move_to_light_includes_a_light_that_moves_and_stops():
     ev = evaluate_genome(SEEKER, EvalRequest(task="move_to_light",
                                              params={"duration": 2.0, "stop_after": 1.0}))

@@ -67,6 +67,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from esp.sim.world import Light, Target
+from esp.tasks.fight import FightParams, impact_level
 from esp.tasks.light import locomotion_angle, locomotion_axis, polar, start_heading, turn_scene
 from esp.tasks.locomotion import horizontal_travel
 from esp.tasks.registry import Scenario, Task, body_weight, flat_ground, register_task
@@ -89,6 +90,12 @@ class StrikeParams:
     drift_tolerance: t > 0 multiplies the score by 1 / (1 + (drift / t)^2), drift the
     centre of mass's horizontal travel while measured in body lengths: a strike on the
     spot, not a bounding gait (0: travel is free).
+    blow_tolerance: t > 0 multiplies it by 1 / (1 + (reach / t)^2), reach the body
+    lengths the centre of mass has gone from where measurement started when the floor
+    first takes a blow ATTACK counts (its impact level; the whole measured travel if no
+    blow does): ATTACK's impact is scored where it lands, so a blow that comes late or
+    carries the body off lands far from where the switch to STRIKE was; what the body
+    does after the blow is free (0: not asked).
     lead_in: s > 0 walks with LEAD_SKILL before the measured skill takes over, longer
     on each floor (see above; 0: the strike starts from standing).
     lead_light: m > 0 walks with LIGHT_LEAD_SKILL instead, towards a light that far
@@ -101,6 +108,7 @@ class StrikeParams:
     friction_spread: float = 0.0
     floors: int = 3
     drift_tolerance: float = 0.0
+    blow_tolerance: float = 0.0
     lead_in: float = 0.0
     lead_light: float = 0.0
 
@@ -139,6 +147,9 @@ class Strike(Task):
         if plan is not None and params.lead_light > 0:  # angles from the locomotion heading
             heading = start_heading(plan, locomotion_axis(genome)) + locomotion_angle(genome)
             scenarios = [replace(s, scene=turn_scene(s.scene, heading)) for s in scenarios]
+        # the rollout records where the first blow ATTACK would count lands
+        level = impact_level(FightParams(), genome)
+        scenarios = [replace(s, impact_ratio=level) for s in scenarios]
         walk = lead_drive(genome, LIGHT_LEAD_SKILL if params.lead_light > 0 else LEAD_SKILL)
         return [replace(s, settle_drive=walk) if s.info.get("lead_in") else s
                 for s in scenarios]
@@ -154,11 +165,23 @@ class Strike(Task):
         drift = horizontal_travel(result)[0] / max(float(built.plan.body_length), 1e-6)
         if params.drift_tolerance > 0:
             fitness *= keep_factor(drift, params.drift_tolerance)
+        reach = blow_reach(result, float(built.plan.body_length), drift)
+        if params.blow_tolerance > 0:
+            fitness *= keep_factor(reach, params.blow_tolerance)
         return fitness, {"peak_body_weights": float(result.max_floor_force) / weight,
-                         "drift_body_lengths": drift,
+                         "drift_body_lengths": drift, "blow_reach_body_lengths": reach,
                          "weakest_blow_body_weights": strike,
                          "blows_body_weights": [float(p) for p in peaks],
                          "passive_body_weights": passive, "gait_body_weights": gait}
+
+
+def blow_reach(result, length: float, drift: float) -> float:
+    """Body lengths from where measurement started to where the first counted blow
+    landed (the rollout's impact); `drift` when there was none."""
+    if result.impact_step is None or result.impact_com is None:
+        return drift
+    delta = np.asarray(result.impact_com[:2]) - np.asarray(result.settled_com[:2])
+    return float(np.hypot(*delta)) / max(length, 1e-6)
 
 
 def with_lead_light(scenario: Scenario, params: StrikeParams, angle: float) -> Scenario:
