@@ -90,7 +90,7 @@ class FightParams:
     impact_margin: body weights above the creature's gait peak (genome.gait_peak) that
     an impact must reach, when that is above impact_ratio (ATTACK).
     distance_spread: s > 0 places each target at distance * (1 + s * k), k from
-    ATTACK_SPREAD / RETREAT_SPREAD / FIGHT_SPREAD per direction, so that when to strike
+    RETREAT_SPREAD or spaced_directions (ATTACK_SPREAD for 4) per direction, so that when to strike
     has to come from what the creature sees, not from how long it has walked.
     miss_lengths: body lengths from the target at which an impact scores 0, where that
     is nearer than the start (0: the start distance always, so a blow 2 body lengths
