@@ -119,8 +119,8 @@ def _heading(rotation, direction) -> float:
 
 
 def _readings(genome, lit):
-    """Outputs of the two skills' sigma nodes after each of 6 brain steps, the eyes
-    whose node ids are in `lit` reading 1, every other eye 0."""
+    """Outputs of the two skills' sigma nodes after 6 brain steps, the eyes whose node
+    ids are in `lit` reading 1, every other eye 0."""
     muscles, receptors = phenotype_refs(genome)
     spec = compile_brain(genome, muscles, receptors)
     brain = ReferenceBrain(spec, 0.005)

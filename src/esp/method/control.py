@@ -128,12 +128,9 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
 
 def _every_direction(task: str, params: Mapping) -> dict:
     """`params` with GAIT_DIRECTIONS directions for a task that has `directions`."""
-    import dataclasses
-
     from esp.tasks.registry import get_task
 
-    names = {f.name for f in dataclasses.fields(get_task(task).Params)}
-    if "directions" not in names:
+    if not hasattr(get_task(task).Params, "directions"):
         return dict(params)
     return {**dict(params), "directions": max(GAIT_DIRECTIONS, params.get("directions", 0))}
 
