@@ -95,6 +95,20 @@ def test_touching_the_disc_is_recorded_with_its_force_and_first_step():
     assert res.steps == int(round(1.2 / res.timestep))
 
 
+def test_a_disc_is_ground_so_a_body_resting_on_it_presses_its_whole_weight():
+    # One end of the box lies on the disc, the other on the floor: the ground force is
+    # both, so a blow on the disc counts as a ground impact there (docs/physics.md).
+    built, res = run(box(), Scene(targets=(Target(kind="disc", position=(0.25, 0.0)),)),
+                     duration=2.0)
+    weight = float(built.model.body_subtreemass[built.root_body]) * 9.81
+    assert res.failure is None and res.target_force[-1, 0] > 0.2 * weight
+    assert res.floor_total[-1] == pytest.approx(weight, rel=0.05)
+    assert np.allclose(res.floor_force.sum(axis=1), res.floor_total)
+    # the same box on the floor alone presses the same weight
+    _, bare = run(box(), Scene(), duration=2.0)
+    assert bare.floor_total[-1] == pytest.approx(weight, rel=0.05)
+
+
 def test_touching_the_dangerous_stack_destroys_the_creature_and_ends_the_rollout():
     scene = Scene(targets=(Target(kind="stack", position=(0.25, 0.0)),))
     _, res = run(box(), scene)

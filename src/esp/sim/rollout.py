@@ -7,12 +7,13 @@ Per physics step n (brain time n * timestep), in this order:
 4. `mj_step2`: forces and integration;
 5. creature-floor and creature-target normal contact forces (the first step each target is
    touched; touching a dangerous target ends the rollout as `destroyed_step`, which is
-   not a failure); the floor force averaged over the last IMPACT_WINDOW s (a ground
-   impact is an impulse: a one-step contact spike of a walking gait is not one); after
-   `settle` s: the first step whose averaged floor force reaches `impact_force` (N) and
-   the centre of mass then; muscle work sum |actuator force * tendon velocity| * dt,
-   top segment speed, top averaged floor force; the
-   creature's centre of mass when measurement starts is `settled_com`;
+   not a failure); a vulnerable disc lies on the floor, so its force is floor force too
+   (a blow on the disc strikes the ground there); the floor force averaged over the
+   last IMPACT_WINDOW s (a ground impact is an impulse: a one-step contact spike of a
+   walking gait is not one); after `settle` s: the first step whose averaged floor
+   force reaches `impact_force` (N) and the centre of mass then; muscle work
+   sum |actuator force * tendon velocity| * dt, top segment speed, top averaged floor
+   force; the creature's centre of mass when measurement starts is `settled_com`;
 6. every `record_every` steps a frame (state of step 1, signals and outputs of step 3);
 7. a non-finite qpos/qvel or any MuJoCo warning ends the rollout.
 Failures are data: `RolloutResult.failure` names the reason and `failure_step` the step.
@@ -191,7 +192,7 @@ class RolloutResult:
     outputs: np.ndarray  # [F, N] every brain node's output
     winners: np.ndarray  # [F, G] winning member per pandemonium group, -1 none
     light_positions: np.ndarray  # [F, L, 3]
-    floor_force: np.ndarray  # [F, S] normal force of each segment on the floor, N
+    floor_force: np.ndarray  # [F, S] normal force of each segment on the floor and discs, N
     floor_total: np.ndarray  # [F]
     floor_mean: np.ndarray  # [F] floor force averaged over the IMPACT_WINDOW before each frame
     # [F] the largest such average over the steps since the previous frame: every step's

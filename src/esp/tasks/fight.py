@@ -10,7 +10,8 @@ ATTACK (4 directions: ATTACK_ANGLES, or `directions` n evenly spaced ones from t
 locomotion heading; a vulnerable disc `distance` away): "distance from
 the target when the first sufficiently strong ground impact occurs (with a penalty for
 producing such an impact when the scene contains no light)". An impact is the first
-measured physics step whose floor force, averaged over 50 ms (esp.sim.rollout), reaches
+measured physics step whose ground force (the floor's and the disc's: a blow on the disc
+strikes the ground there), averaged over 50 ms (esp.sim.rollout), reaches
 the creature's impact level max(impact_ratio, gait_peak + impact_margin) W: the blow of
 a full-marks STRIKE, above anything its gaits press (genome.gait_peak, measured before
 STRIKE; without it, impact_ratio alone).

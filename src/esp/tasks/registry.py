@@ -28,8 +28,9 @@ class Scenario:
     settle: seconds the creature runs before measurement starts (it lands and
       stops bouncing; nothing it gains then counts). duration: measured seconds.
     light_paths: per light, (time s, position) waypoints, linearly interpolated.
-    impact_ratio: a measured step whose creature-floor force reaches this many body
-      weights is a ground impact (RolloutResult.impact_step); 0 detects none.
+    impact_ratio: a measured step whose creature-ground force (the floor's and any
+      disc's) reaches this many body weights is a ground impact
+      (RolloutResult.impact_step); 0 detects none.
     facing: lay the scene out again from the creature's locomotion heading when
       measurement starts (esp.sim.rollout.Facing; the light tasks set it).
     settle_drive: brain node id -> value held while settling in place of what the

@@ -293,7 +293,8 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
     double now = d->time;
     mj_step2(m, d);
 
-    /* normal force between creature segments and the floor or a target, this step */
+    /* normal force between creature segments and the floor or a target, this step; the
+       ground's (floor_seg, floor_total) is the floor's and every vulnerable target's */
     double floor_total = 0.0;
     int destroyed = 0;
     for (int s = 0; s < ns; s++) L->floor_seg[s] = 0.0;
@@ -316,8 +317,8 @@ long long esp_run(const mjModel* m, mjData* d, esp_loop* L) {
       if (target >= 0) {
         L->target_force[target] += f[0];
         if (L->target_touch[target] < 0) L->target_touch[target] = n;
-        if (L->target_lethal[target]) destroyed = 1;
-        continue;
+        if (L->target_lethal[target]) { destroyed = 1; continue; }
+        /* a vulnerable disc lies on the floor: a blow on it strikes the ground there */
       }
       L->floor_seg[seg] += f[0];
       floor_total += f[0];

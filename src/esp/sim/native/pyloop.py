@@ -173,8 +173,9 @@ def _top_speed(state: LoopState, m, d, vel: np.ndarray) -> tuple[float, int]:
 
 
 def _floor_forces(state: LoopState, m, d, n: int, f6: np.ndarray) -> tuple[float, bool]:
-    """Creature-floor normal force (and per target, creature-target force, first touch);
-    True when a dangerous target was touched this step."""
+    """Creature-ground normal force, the floor's and every vulnerable target's (and per
+    target, creature-target force, first touch); True when a dangerous target was
+    touched this step."""
     floor = state.index.floor_geom
     total = 0.0
     destroyed = False
@@ -207,7 +208,8 @@ def _floor_forces(state: LoopState, m, d, n: int, f6: np.ndarray) -> tuple[float
                 state.target_touch[target] = n
             if state.target_lethal[target]:
                 destroyed = True
-            continue
+                continue
+            # a vulnerable disc lies on the floor: a blow on it strikes the ground there
         state.floor_seg[seg] += f6[0]
         total += float(f6[0])
     return total, destroyed
