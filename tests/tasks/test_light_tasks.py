@@ -367,3 +367,33 @@ def test_a_lead_in_can_walk_with_move_to_light_towards_a_light():
     held = heldout_scenarios("strike", parsed, 1)
     assert len(held) == 8 and all(len(s.scene.lights) == 1 for s in held)
     assert [s.info["angle"] for s in held[:4]] == [45.0, 135.0, 225.0, 315.0]
+
+
+def test_a_lead_in_can_walk_to_a_disc_that_carries_its_light():
+    # lead_disc: ATTACK's own target instead of a free light, at the same place and
+    # height, so up to the first touch the creature sees and does exactly the same.
+    from esp.method.assess import heldout_scenarios
+    from esp.tasks.evaluate import prepare, run_scenario
+
+    creature = load_genome(Path(__file__).parents[2] / "zoo" / "seed4-fight" / "06-strike.json")
+    params = {"duration": 1.0, "settle": 0.5, "friction_spread": 0.4, "lead_in": 2.0,
+              "lead_light": 0.8}
+    runs = {}
+    for disc in (0.0, 1.0):
+        _, parsed, scenarios, built, brain = prepare(
+            creature, EvalRequest(task="strike", params={**params, "lead_disc": disc}))
+        runs[disc] = scenarios, run_scenario(built, brain, scenarios[0])
+    (lit, free), (held, on_disc) = runs[0.0], runs[1.0]
+    for a, b in zip(lit, held, strict=True):
+        (light,), (target,) = a.scene.lights, b.scene.targets
+        assert b.scene.lights == () and target.kind == "disc" and not target.lethal
+        assert target.position == pytest.approx(light.position[:2])
+        assert target.disc_heights()[0] == pytest.approx(light.position[2])
+    touch = int(on_disc.target_touch[0])
+    assert touch > 0  # the 0.8 m walk reaches the disc
+    frames = int(np.searchsorted(on_disc.times, touch * on_disc.timestep))
+    assert frames > 10
+    assert np.array_equal(free.receptor_signals[:frames], on_disc.receptor_signals[:frames])
+    assert np.array_equal(free.com[:frames], on_disc.com[:frames])
+    held_out = heldout_scenarios("strike", parsed, 1)
+    assert all(len(s.scene.targets) == 1 and not s.scene.lights for s in held_out)

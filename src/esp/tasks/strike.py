@@ -57,7 +57,10 @@ strike is measured, as the disc does in ATTACK). The walking skill is held at 1 
 every learned skill it does not drive at 0; the skills it drives (its wires into their
 sigma nodes, followed through: MOVE TO LIGHT's FORWARD LOCOMOTION) run free, as they do
 when it runs in ATTACK, and once measured every skill the walk held runs free too (a
-STRIKE may drive FORWARD LOCOMOTION, as it does in ATTACK).
+STRIKE may drive FORWARD LOCOMOTION, as it does in ATTACK). With `lead_disc` the light
+is ATTACK's own disc, lying on the floor where the light was: a walk that reaches it
+ends against or on top of a real disc, as ATTACK's approaches do, and a blow on it
+counts (the disc is ground, esp.sim.rollout).
 """
 
 from __future__ import annotations
@@ -99,7 +102,11 @@ class StrikeParams:
     lead_in: s > 0 walks with LEAD_SKILL before the measured skill takes over, longer
     on each floor (see above; 0: the strike starts from standing).
     lead_light: m > 0 walks with LIGHT_LEAD_SKILL instead, towards a light that far
-    away (see above)."""
+    away (see above).
+    lead_disc: 1 puts the lead-in's light on a vulnerable disc lying on the floor,
+    ATTACK's own target, so a walk ends at a real disc the body bumps, climbs or
+    strikes, as it does in ATTACK (a blow on it counts: the disc is ground); 0: a free
+    light."""
 
     duration: float = 3.0
     settle: float = 0.5
@@ -111,6 +118,7 @@ class StrikeParams:
     blow_tolerance: float = 0.0
     lead_in: float = 0.0
     lead_light: float = 0.0
+    lead_disc: float = 0.0
 
 
 def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
@@ -185,13 +193,18 @@ def blow_reach(result, length: float, drift: float) -> float:
 
 
 def with_lead_light(scenario: Scenario, params: StrikeParams, angle: float) -> Scenario:
-    """`scenario` with the lead-in's light (lead_light) at `angle` degrees, if any."""
+    """`scenario` with the lead-in's light (lead_light) at `angle` degrees, if any: a
+    free light at a disc light's height, or with lead_disc a disc carrying it."""
     if params.lead_light <= 0:
         return scenario
-    height = Target(kind="disc", position=(0.0, 0.0)).disc_heights()[0]
-    light = Light(position=polar(angle, params.lead_light, height))
-    return replace(scenario, name=f"{scenario.name}, light {angle:+g} deg",
-                   scene=replace(scenario.scene, lights=(light,)),
+    if params.lead_disc > 0:
+        disc = Target(kind="disc", position=polar(angle, params.lead_light))
+        scene, what = replace(scenario.scene, targets=(disc,)), "disc"
+    else:
+        height = Target(kind="disc", position=(0.0, 0.0)).disc_heights()[0]
+        light = Light(position=polar(angle, params.lead_light, height))
+        scene, what = replace(scenario.scene, lights=(light,)), "light"
+    return replace(scenario, name=f"{scenario.name}, {what} {angle:+g} deg", scene=scene,
                    info={**scenario.info, "angle": angle, "distance": params.lead_light})
 
 
