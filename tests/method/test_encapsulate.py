@@ -196,10 +196,30 @@ def test_a_stage_that_uses_a_skill_wires_new_nodes_into_its_sigma_node_more_ofte
                 count[name] += len(child[sigma[name]].inputs) > 0
         return count
 
-    plain = wired(base)
+    both = wired(dataclasses.replace(base, uses=("A", "B")))
     focused = wired(dataclasses.replace(base, uses=("B",)))
-    assert focused["B"] > 2 * plain["B"]
-    assert focused["A"] <= plain["A"]  # the skill the stage does not use gets no more
+    assert both["A"] > 0 and both["B"] > 0
+    assert focused["B"] > 1.3 * both["B"]  # B no longer shares the focus with A
+    assert focused["A"] == 0  # the skill the stage does not use is never switched on
+
+
+def test_a_stage_never_wires_into_the_sigma_node_of_a_skill_it_does_not_use():
+    # Figure 5's edges: RIGHT TURN uses nothing, so its nodes may drive muscles (their
+    # sigma nodes) but never FORWARD LOCOMOTION's or LEFT TURN's sigma.
+    g = encapsulate(encapsulate(mc.with_muscles(3), "A"), "B")
+    skills = {k.sigma for k in g.skills}
+    muscle_sigmas = {n.inputs[0] for n in g.brain if n.type == "muscle"} - skills
+    rates = MutationRates(parameter=0.0, flip=0.0, add_node=1.0, add_wire=1.0, rewire=1.0)
+    rng = np.random.default_rng(2)
+    fed = set()
+    child = g
+    for _ in range(200):
+        child = mutate(child, rng, rates, Permissions(body=False, muscles=False,
+                                                      photoreceptors=False))
+        by = {n.id: n for n in child.brain}
+        assert all(by[s].inputs == () for s in skills)
+        fed |= {s for s in muscle_sigmas if len(by[s].inputs) > 1}
+    assert fed, "new nodes still reach the muscles through their sigma nodes"
 
 
 def test_a_new_photoreceptor_in_a_stage_that_uses_skills_arrives_wired_to_one():

@@ -74,9 +74,10 @@ class Permissions:
     body: bool = True
     muscles: bool = True
     photoreceptors: bool = True
-    # Skills the stage builds on (the syllabus's `uses`): half the new nodes and wires
-    # that join a node go into these skills' sigma nodes, so a stage starts switching
-    # its lower skills on early instead of wiring mostly into muscle sigma nodes.
+    # Skills the stage builds on (the syllabus's `uses`): the only skills whose sigma
+    # nodes new wires may join (_unused_sigmas), and half the new nodes and wires that
+    # join a node go into them, so a stage starts switching its lower skills on early
+    # instead of wiring mostly into muscle sigma nodes.
     uses: tuple[str, ...] = ()
     # Two used skills that are mirror images (LEFT TURN, RIGHT TURN in TURN TO LIGHT):
     # new eyes come in mirrored pairs, one wired into each.
@@ -245,9 +246,29 @@ def op_remove_node(g, rng, perms, limits):
     return replace(g, brain=tuple(n for n in g.brain if n.id != target.id))
 
 
+def _unused_sigmas(g: Genome, perms: Permissions) -> set[int]:
+    """Sigma nodes of the skills the stage does not use: no new wire may join them.
+
+    Figure 5's edges are the dependencies between skills; a stage that could switch on
+    a skill it does not use would depend on it all the same, and could learn its skill
+    only as a change to that one's. Measured: seed 4's RIGHT TURN (which uses nothing)
+    fed FORWARD LOCOMOTION's sigma from gates it scaled by that same sigma, so the walk
+    kept itself going: it turned 11.5 to 12.8 rad after a walk and did not move from
+    standing (rotation 0.00 on four held-out floors), and trained from standing it
+    walked in circles, 0.8 to 2.2 body lengths off (docs/results.md)."""
+    return {k.sigma for k in g.skills if k.name not in perms.uses}
+
+
+def _wire_targets(g: Genome, perms: Permissions, candidates: list) -> list:
+    """`candidates` without the sigma nodes of skills the stage does not use."""
+    closed = _unused_sigmas(g, perms)
+    return [n for n in candidates if n.id not in closed] if closed else candidates
+
+
 def _focus(g: Genome, rng, perms: Permissions, candidates: list) -> list:
-    """`candidates`, or half the time (when the stage uses skills) only the used skills'
-    sigma nodes among them (Permissions.uses)."""
+    """`candidates` a new wire may join (_wire_targets), or half the time (when the stage
+    uses skills) only the used skills' sigma nodes among them (Permissions.uses)."""
+    candidates = _wire_targets(g, perms, candidates)
     if not perms.uses:
         return candidates
     sigmas = {k.sigma for k in g.skills if k.name in perms.uses}
@@ -290,7 +311,8 @@ def op_remove_wire(g, rng, perms, limits):
 
 
 def op_rewire(g, rng, perms, limits):
-    target = _pick(rng, [n for n in g.brain if not n.locked and _free_slots(g, n)])
+    target = _pick(rng, _wire_targets(g, perms, [n for n in g.brain
+                                                 if not n.locked and _free_slots(g, n)]))
     if target is None:
         return None
     k = _pick(rng, _free_slots(g, target))
