@@ -267,7 +267,22 @@ VALIDATED = EvolutionSettings(**{**VARIED.__dict__, "vary_angle": 0.0, "vary_dis
                                  "validate_angle": 30.0, "validate_distance": 0.3})
 
 
-@pytest.mark.parametrize("settings", [VARIED, VALIDATED], ids=["varied", "fixed scenes"])
+# Varied scenes, validated on floors of other frictions too.
+ON_FLOORS = EvolutionSettings(**{**VARIED.__dict__, "validate_friction": 0.4})
+
+
+def test_validation_draws_vary_the_floors_by_validate_friction_on_top_of_the_variation():
+    assert VARIED.validation == (30.0, 0.3, 0.0, 0.0)
+    assert ON_FLOORS.validation == (30.0, 0.3, 0.0, 0.4)
+    assert VALIDATED.validation == (30.0, 0.3, 0.0, 0.0)
+    turns = EvolutionSettings(task="left_turn", vary_lead_in=2.0, validate_friction=0.25)
+    assert turns.validation == (0.0, 0.0, 2.0, 0.25)
+    assert EvolutionSettings(task="forward", validate_friction=0.25).validation == (
+        0.0, 0.0, 0.0, 0.25)
+
+
+@pytest.mark.parametrize("settings", [VARIED, VALIDATED, ON_FLOORS],
+                         ids=["varied", "fixed scenes", "other floors"])
 def test_a_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_path, settings):
     result = run_into(tmp_path / "run", SerialExecutor(), settings, seeds=[SEEKER])
     last = result.population
@@ -275,7 +290,7 @@ def test_a_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_path, set
     params = result.history[-1].task_params
     requests = [EvalRequest(task=settings.task, params=params, seed=eval_seed(settings.seed))] + [
         EvalRequest(task=settings.task, params=params, seed=validation_seed(settings.seed, d),
-                    variation=(30.0, 0.3, 0.0)) for d in (1, 2)]
+                    variation=settings.validation) for d in (1, 2)]
     means = {i: np.mean([evaluate(last[i].genome, r).fitness for r in requests])
              for i in ranked}
     pick = max(ranked, key=lambda i: (means[i], -ranked.index(i)))

@@ -129,6 +129,11 @@ class EvolutionSettings:
     validate_distance: float = _opt(
         0.0, "with validate_angle: the validation draws also carry lights and targets by "
         "a factor from [1 - this, 1 + this]", cli=True)
+    validate_friction: float = _opt(
+        0.0, "the validation draws (the champion pick and which attempt goes on) also "
+        "multiply each floor's friction by a factor (1 + this)^u, u drawn from [-1, 1]; "
+        "the stage's own floors stay as they are (a turn fitted to three floors does "
+        "not win by that alone)", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     survivors: float = _opt(
         0.25, "fraction of each generation, best first, that may become parents", cli=True)
@@ -169,11 +174,13 @@ class EvolutionSettings:
     @property
     def validation(self) -> tuple[float, float, float, float]:
         """The variation a finished stage's champion is picked on: the stage's own when
-        it is varied, else (validate_angle, validate_distance, 0, 0); zeros: no pick, the
-        last generation's best is the champion."""
-        if any(self.variation):
-            return self.variation
-        return (self.validate_angle, self.validate_distance, 0.0, 0.0)
+        it is varied, else (validate_angle, validate_distance, 0, 0), its floors' friction
+        varied by at least validate_friction; zeros: no pick, the last generation's best
+        is the champion."""
+        angle, distance, lead_in, friction = (
+            self.variation if any(self.variation)
+            else (self.validate_angle, self.validate_distance, 0.0, 0.0))
+        return (angle, distance, lead_in, max(friction, self.validate_friction))
 
 
 def option_fields() -> list:
@@ -392,8 +399,9 @@ def _check(s: EvolutionSettings, source: str) -> None:
         bad("validate_angle", f"must be in [0, 180] degrees, got {s.validate_angle}")
     if not 0.0 <= s.validate_distance < 1.0:
         bad("validate_distance", f"must be in [0, 1), got {s.validate_distance}")
-    if not 0.0 <= s.vary_friction <= 1.0:
-        bad("vary_friction", f"must be in [0, 1], got {s.vary_friction}")
+    for name in ("vary_friction", "validate_friction"):
+        if not 0.0 <= getattr(s, name) <= 1.0:
+            bad(name, f"must be in [0, 1], got {getattr(s, name)}")
     if not 0.0 <= s.vary_lead_in <= 60.0:
         bad("vary_lead_in", f"must be in [0, 60] seconds, got {s.vary_lead_in}")
     if not 0.0 < s.survivors <= 1.0:

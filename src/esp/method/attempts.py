@@ -8,8 +8,10 @@ kinder draw (seed 1's STRIKE on five floors: attempt 2 recorded 0.702 against 0.
 on this common set, 35 scenes, it scored 0.651 against 0.742 and struck in 20 where
 attempt 1 struck in 29, and held-out it struck on 3 of 8 floors and walks against 8).
 So every attempt's champion is scored again on one common set: the task's own scenes
-and CHOICE_DRAWS draws of the stage's validation variation, seeded by the run and the
-skill but not the attempt, with the task parameters the stage ends on (after shaping).
+and CHOICE_DRAWS draws of the stage's validation variation (its scenario variation, or
+validate_angle and validate_distance, with floors varied by validate_friction), seeded
+by the run and the skill but not the attempt, with the task parameters the stage ends
+on (after shaping).
 The highest mean goes on (ties: the earlier attempt). Each score is kept as the
 attempt's "compared" champion, so a resumed run reads it rather than running it again.
 """
