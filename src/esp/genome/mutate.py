@@ -254,8 +254,8 @@ def _unused_sigmas(g: Genome, perms: Permissions) -> set[int]:
     only as a change to that one's. Measured: seed 4's RIGHT TURN (which uses nothing)
     fed FORWARD LOCOMOTION's sigma from gates it scaled by that same sigma, so the walk
     kept itself going: it turned 11.5 to 12.8 rad after a walk and did not move from
-    standing (rotation 0.00 on four held-out floors), and trained from standing it
-    walked in circles, 0.8 to 2.2 body lengths off (docs/results.md)."""
+    standing (rotation 0.00 on four held-out floors); trained from standing it
+    drifted 0.8 to 2.2 body lengths (docs/results.md)."""
     return {k.sigma for k in g.skills if k.name not in perms.uses}
 
 
