@@ -12,7 +12,14 @@ from pathlib import Path
 import pytest
 
 from esp.cli import main
-from esp.method.assess import CRITERIA, heldout_scenarios
+from esp.method.assess import (
+    CRITERIA,
+    SWEEP_BEARINGS,
+    SWEEP_DISTANCES,
+    SWEEP_TASKS,
+    heldout_scenarios,
+    sweep_scenarios,
+)
 from esp.tasks.registry import get_task, task_names
 
 ZOO = Path(__file__).resolve().parents[2] / "zoo"
@@ -151,6 +158,35 @@ def test_held_out_scenarios_are_none_of_the_training_ones(task):
     if task == "fight_or_flight":
         kinds = [s.scene.targets[0].kind for s in held]
         assert kinds == ["disc", "stack"] * (len(held) // 2)
+
+
+@pytest.mark.parametrize("task", SWEEP_TASKS)
+def test_the_sweep_meets_every_bearing_at_every_distance_and_no_training_scene(task):
+    params = get_task(task).Params()
+    training = {s.name for s in get_task(task).scenarios(params, None)}
+    sweep = sweep_scenarios(task, params)
+    lit = [s for s in sweep if s.name.startswith(("sweep", "disc", "stack"))]
+    kinds = 2 if task == "fight_or_flight" else 1
+    assert len(lit) == SWEEP_BEARINGS * len(SWEEP_DISTANCES) * kinds
+    places = {(round(s.info["angle"], 3), round(s.info["distance"], 3)) for s in lit}
+    assert len(places) == SWEEP_BEARINGS * len(SWEEP_DISTANCES)
+    assert not training & {s.name for s in sweep}
+    assert [s.name for s in sweep] == [s.name for s in sweep_scenarios(task, params, 2)]
+    if task == "fight_or_flight":
+        assert [s.scene.targets[0].kind for s in lit] == ["disc", "stack"] * (len(lit) // 2)
+
+
+def test_assess_with_the_sweep_reports_and_prints_it(tmp_path, capsys):
+    out = tmp_path / "sweep.json"
+    assert main(["assess", str(ZOO / "light_seeker.json"), "--skill",
+                 "seek_light=move_to_light", "--param", "duration=0.5", "--sweep",
+                 "--json", str(out)]) == 0
+    printed = capsys.readouterr().out
+    report = json.loads(out.read_text())
+    assert report["sweep"] is True and printed.startswith("sweep:")
+    (skill,) = report["skills"]
+    assert skill["trials"] == SWEEP_BEARINGS * len(SWEEP_DISTANCES) + 2  # + moving lights
+    check_consistent(report, printed)
 
 
 @pytest.mark.parametrize("argv,words", [

@@ -91,6 +91,9 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    help="also print every scenario's score and the figures judged")
     p.add_argument("--json", type=Path, help="also write the report as JSON")
     p.add_argument("--seed", type=int, default=1, help="assessment seed (angle jitter)")
+    p.add_argument("--sweep", action="store_true",
+                   help="light and target skills: every 22.5 degrees at three distances "
+                        "instead of the held-out set")
     p.add_argument("--skill", type=_skill_task, action="append", default=[],
                    metavar="NAME=TASK", help="assess skill NAME with TASK (repeatable)")
     p.add_argument("--param", dest="params", type=_param_value, action="append", default=[],
@@ -103,6 +106,9 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    "folder `esp collect` wrote)")
     p.add_argument("--out", type=Path, help="folder to write")
     p.add_argument("--seed", type=int, default=1, help="assessment seed (angle jitter)")
+    p.add_argument("--sweep", action="store_true",
+                   help="light and target skills: every 22.5 degrees at three distances "
+                        "instead of the held-out set")
     p.add_argument("--earlier", type=Path, metavar="DIR", help="the folder `esp collect` "
                    "wrote for the run the start creature came from: the stages it came "
                    "with are taken from there")
@@ -358,7 +364,7 @@ def cmd_assess(args: argparse.Namespace) -> int:
         known = paper_tasks()
     known = with_task(known, dict(args.skill))
     report = assess(genome, known, seed=args.seed, overrides=dict(args.params),
-                    only=tuple(args.only))
+                    only=tuple(args.only), sweep=args.sweep)
     report["target"] = str(args.target)
     if args.stage is not None:
         report["stage"], report["creature"] = args.stage, what

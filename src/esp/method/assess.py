@@ -163,11 +163,48 @@ def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
     return sc
 
 
-def assess_skill(genome: Genome, skill: str, task: str, params: Mapping, seed: int) -> dict:
-    """One skill's held-out table row and its per-scenario results."""
+# The sweep (`esp assess --sweep`): bearings every 360 / SWEEP_BEARINGS degrees, offset
+# by half a step so that none is a training direction, at SWEEP_DISTANCES times the
+# task's distance. The held-out set's few bearings, jittered by 5 degrees, meet nearly
+# the same scenes at every seed; at seed 4 an ATTACK / RETREAT creature passed 20 of 24
+# held-out directions and 25 of 51 sweep ones, another 11 of 24 and 39 of 51
+# (docs/results.md).
+SWEEP_BEARINGS = 16
+SWEEP_DISTANCES = (0.6, 1.0, 1.4)
+SWEEP_TASKS = ("turn_to_light", "turn_from_light", "move_to_light", "attack", "retreat",
+               "fight_or_flight")
+
+
+def sweep_scenarios(task: str, params, seed: int = 1) -> list[Scenario]:
+    """A light or target task's scenes at every SWEEP_BEARINGS bearing and
+    SWEEP_DISTANCES distance (with MOVE TO LIGHT's two moving lights and ATTACK's dark
+    scene, as held out); the same at every seed. Other tasks: their held-out scenarios
+    (the body skills' floors and walks are already laid out, not sampled)."""
+    if task not in SWEEP_TASKS:
+        return heldout_scenarios(task, params, seed)
+    step = 360.0 / SWEEP_BEARINGS
+    bearings = [step * (k + 0.5) - 180.0 for k in range(SWEEP_BEARINGS)]
+    sc: list[Scenario] = []
+    for factor in SWEEP_DISTANCES:
+        d = params.distance * factor
+        if task in ("attack", "retreat", "fight_or_flight"):
+            kinds = {"attack": ("disc",), "retreat": ("stack",),
+                     "fight_or_flight": ("disc", "stack")}[task]
+            sc += [target_scenario(params, k, a, distance=d) for a in bearings for k in kinds]
+        else:
+            sc += light_scenarios(params, bearings, distance=d, prefix="sweep")
+    held = heldout_scenarios(task, params, seed)
+    sc += [s for s in held if s.name.startswith(("moving light", "held-out no light"))]
+    return sc
+
+
+def assess_skill(genome: Genome, skill: str, task: str, params: Mapping, seed: int,
+                 sweep: bool = False) -> dict:
+    """One skill's held-out table row and its per-scenario results (with `sweep`, on
+    sweep_scenarios instead)."""
     spec = get_task(task)
     parsed = spec.parse_params(dict(params), f"skill {skill!r}: params")
-    scenarios = heldout_scenarios(task, parsed, seed)
+    scenarios = (sweep_scenarios if sweep else heldout_scenarios)(task, parsed, seed)
     request = EvalRequest(task=task, params=dict(params), seed=seed)
     ev = evaluate_driven(genome, request, {skill: 1.0}, scenarios=scenarios)
     criterion = CRITERIA.get(task)
@@ -214,10 +251,11 @@ def skill_tasks(genome: Genome, known: Mapping[str, tuple[str, Mapping]]) -> lis
 
 
 def assess(genome: Genome, known: Mapping[str, tuple[str, Mapping]], *, seed: int = 1,
-           overrides: Mapping | None = None, only: Sequence[str] = ()) -> dict:
+           overrides: Mapping | None = None, only: Sequence[str] = (),
+           sweep: bool = False) -> dict:
     """The held-out report of every learned skill, or of those named in `only`: `known`
     maps skill name -> (task, params); `overrides` are task parameters applied to every
-    skill (e.g. duration)."""
+    skill (e.g. duration); `sweep`: on sweep_scenarios instead of the held-out set."""
     if not genome.skills:
         raise InputError("<genome>", "skills", "the creature has no learned skill to assess")
     learned = [k.name for k in genome.skills]
@@ -231,10 +269,10 @@ def assess(genome: Genome, known: Mapping[str, tuple[str, Mapping]], *, seed: in
             continue
         merged = {**dict(params), **{k: v for k, v in dict(overrides or {}).items()
                                      if k in _param_names(task)}}
-        skills.append(assess_skill(genome, name, task, merged, seed))
+        skills.append(assess_skill(genome, name, task, merged, seed, sweep))
     skipped = [k.name for k in genome.skills if k.name not in known
                and (not only or k.name in only)]
-    return {"seed": seed, "skills": skills, "not_assessed": skipped}
+    return {"seed": seed, "sweep": sweep, "skills": skills, "not_assessed": skipped}
 
 
 def _param_names(task: str) -> set[str]:
@@ -246,7 +284,10 @@ def _param_names(task: str) -> set[str]:
 def table(report: dict, scenarios: bool = False) -> str:
     """The report as text: one line per skill, with `scenarios` one more per scenario
     (its score, + for a success, and the figures the skill's criterion reads)."""
-    lines = [f"{'skill':<20} {'task':<16} {'trials':>6} {'success':>8} {'score':>7}  criterion"]
+    lines = [f"sweep: light and target skills at {SWEEP_BEARINGS} bearings and "
+             f"{len(SWEEP_DISTANCES)} distances"] if report.get("sweep") else []
+    lines.append(f"{'skill':<20} {'task':<16} {'trials':>6} {'success':>8} {'score':>7}  "
+                 "criterion")
     for s in report["skills"]:
         rate = f"{100 * s['success_rate']:.0f}%"
         lines.append(f"{s['skill']:<20} {s['task']:<16} {s['trials']:>6} {rate:>8} "
