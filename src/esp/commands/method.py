@@ -106,9 +106,6 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    "folder `esp collect` wrote)")
     p.add_argument("--out", type=Path, help="folder to write")
     p.add_argument("--seed", type=int, default=1, help="assessment seed (angle jitter)")
-    p.add_argument("--sweep", action="store_true",
-                   help="light and target skills: every 22.5 degrees at three distances "
-                        "instead of the held-out set")
     p.add_argument("--earlier", type=Path, metavar="DIR", help="the folder `esp collect` "
                    "wrote for the run the start creature came from: the stages it came "
                    "with are taken from there")
