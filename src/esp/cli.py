@@ -85,6 +85,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--executor", choices=EXECUTORS,
                    help="where evaluations run (default: as the run; results never change)")
     p.add_argument("--address", help="Ray cluster HOST:PORT (with --executor ray)")
+    p.add_argument("--syllabus", help="syllabus runs: go on with this syllabus (built-in "
+                   "name or TOML file) for the stages the run has not begun")
 
     p = sub.add_parser("show", help="summarise a run and write RUN/fitness.png")
     p.add_argument("run", type=Path)
@@ -176,6 +178,9 @@ def cmd_resume(args: argparse.Namespace) -> int:
         if store.kind() != "evolve":
             raise RunError(f"{args.run}: a '{store.kind()}' run; `esp resume` continues "
                            "plain evolution runs")
+        if args.syllabus is not None:
+            raise InputError("<argument>", "--syllabus", f"{args.run} is a plain evolution "
+                             "run, not a syllabus run")
         settings = settings_from_dict(store.settings(), str(args.run / "run.db"))
         if args.workers is not None:
             if args.workers < 1:

@@ -215,6 +215,15 @@ def cmd_resume(args: argparse.Namespace, core) -> int:
     store = RunStore.open(args.run, write=True)
     try:
         plan = plan_from_dict(store.settings(), str(args.run / "run.db"))
+        if args.syllabus is not None:
+            from esp.method.amend import amend_plan, write_amendment
+            from esp.method.syllabus import load_syllabus
+
+            amended = amend_plan(plan, load_syllabus(args.syllabus, plan.plugins), store)
+            write_amendment(store, plan, amended)
+            print(f"{args.run}: stages not begun now follow {amended.syllabus.source}",
+                  file=sys.stderr)
+            plan = amended
         if args.workers is not None:
             if args.workers < 1:
                 raise InputError("<argument>", "workers", "must be at least 1")

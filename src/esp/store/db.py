@@ -165,9 +165,15 @@ class RunStore:
         return self._conn.execute("SELECT value FROM meta WHERE key = 'kind'").fetchone()[0]
 
     def settings(self) -> dict:
-        """The resolved settings the run was created with."""
+        """The resolved settings the run was created with (or amended to)."""
         row = self._conn.execute("SELECT value FROM meta WHERE key = 'settings'").fetchone()
         return json.loads(row[0])
+
+    def replace_settings(self, settings: dict) -> None:
+        """Store amended settings (esp.method.amend: the stages a run has not begun)."""
+        with self._conn:
+            self._conn.execute("UPDATE meta SET value = ? WHERE key = 'settings'",
+                               (_dumps(settings),))
 
     def stage(self, name: str, settings: dict) -> int:
         """The id of stage `name`, adding it (after the existing ones) if new."""

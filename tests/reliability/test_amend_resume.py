@@ -1,0 +1,81 @@
+"""`esp resume RUN --syllabus FILE`: a syllabus run interrupted after its first stage goes
+on with another syllabus for the stages it has not begun; a syllabus that would change a
+begun stage is refused, naming the file and the skill, and the run is left as it was."""
+
+from __future__ import annotations
+
+import json
+import signal
+import sqlite3
+from importlib import resources
+
+import pytest
+from crash import run
+
+ARGS = ["--syllabus", "turns", "--population", 4, "--generations", 2, "--workers", 1,
+        "--seed", 3, "--param", "duration=0.6", "--param", "settle=0.3"]
+TURNS = resources.files("esp.syllabi").joinpath("turns.toml").read_text("utf-8")
+
+
+def stored_settings(folder) -> dict:
+    with sqlite3.connect(folder / "run.db") as conn:
+        (value,) = conn.execute("SELECT value FROM meta WHERE key = 'settings'").fetchone()
+    return json.loads(value)
+
+
+def stage_settings(folder, name: str) -> dict:
+    with sqlite3.connect(folder / "run.db") as conn:
+        (value,) = conn.execute("SELECT settings FROM stages WHERE name = ?",
+                                (name,)).fetchone()
+    return json.loads(value)
+
+
+@pytest.fixture
+def after_first_stage(tmp_path):
+    folder = tmp_path / "run"
+    killed = run("evolve", "--out", folder, *ARGS, kill_at="method.between_stages:1")
+    assert killed.returncode == -signal.SIGKILL, killed.stderr
+    return folder
+
+
+def with_right_turn_elite(text: str, elite: int) -> str:
+    old = 'evolution = { generations = 40, target_fitness = 0.4 }\n'
+    assert text.endswith(old)
+    return text[:-len(old)] + f'evolution = {{ generations = 40, target_fitness = 0.4, ' \
+                              f'elite = {elite} }}\n'
+
+
+def test_the_stages_not_begun_follow_the_new_syllabus(after_first_stage, tmp_path):
+    amended = tmp_path / "turns-amended.toml"
+    amended.write_text(with_right_turn_elite(TURNS, 1))
+    done = run("resume", after_first_stage, "--syllabus", amended)
+    assert done.returncode == 0, done.stderr
+    assert (after_first_stage / "final.json").exists()
+    assert stage_settings(after_first_stage, "RIGHT TURN")["elite"] == 1
+    assert stage_settings(after_first_stage, "LEFT TURN")["elite"] == 3
+    (record,) = stored_settings(after_first_stage)["amendments"]
+    assert record["source"] == str(amended) and record["after"] == ["FORWARD LOCOMOTION"]
+
+
+def test_a_syllabus_that_changes_a_begun_stage_is_refused_and_nothing_changes(
+        after_first_stage, tmp_path):
+    before = stored_settings(after_first_stage)
+    changed = tmp_path / "turns-changed.toml"
+    changed.write_text(TURNS.replace("evolution = { target_fitness = 0.4 }",
+                                     "evolution = { target_fitness = 0.5 }", 1))
+    refused = run("resume", after_first_stage, "--syllabus", changed)
+    assert refused.returncode == 2
+    assert str(changed) in refused.stderr and "FORWARD LOCOMOTION" in refused.stderr
+    assert "evolution" in refused.stderr
+    assert stored_settings(after_first_stage) == before
+    assert not (after_first_stage / "final.json").exists()
+
+
+def test_a_plain_evolution_run_takes_no_syllabus(tmp_path):
+    folder = tmp_path / "plain"
+    killed = run("evolve", "--task", "forward", "--out", folder, "--population", 4,
+                 "--generations", 3, "--workers", 1, "--param", "duration=0.5",
+                 kill_at="recorded:1")
+    assert killed.returncode == -signal.SIGKILL, killed.stderr
+    refused = run("resume", folder, "--syllabus", "turns")
+    assert refused.returncode == 2 and "plain evolution run" in refused.stderr
