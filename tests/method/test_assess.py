@@ -112,6 +112,14 @@ def test_a_stage_of_an_unfinished_run_is_assessed_with_the_figures_judged(tiny_r
     assert "has not begun; learned so far: FORWARD LOCOMOTION" in capsys.readouterr().err
 
 
+def test_two_workers_give_the_report_one_gives(tiny_run, tmp_path):
+    one, two = tmp_path / "one.json", tmp_path / "two.json"
+    assert main(["assess", str(tiny_run), "--json", str(one)]) == 0
+    assert main(["assess", str(tiny_run), "--workers", "2", "--json", str(two)]) == 0
+    a, b = (json.loads(p.read_text()) for p in (one, two))
+    assert len(a["skills"]) == 2 and a["skills"] == b["skills"]
+
+
 def test_only_the_named_skills_are_assessed(tiny_run, tmp_path, capsys):
     out = tmp_path / "only.json"
     assert main(["assess", str(tiny_run), "--only", "TURN TO LIGHT", "--json", str(out)]) == 0
@@ -194,6 +202,7 @@ def test_assess_with_the_sweep_reports_and_prints_it(tmp_path, capsys):
     (["assess", "SEEKER", "--skill", "seek_light=flying"], "unknown task"),
     (["assess", "SEEKER", "--stage", "STRIKE"], "not from a genome file"),
     (["assess", "SEEKER", "--only", "STRIKE"], "has not learned 'STRIKE'"),
+    (["assess", "SEEKER", "--workers", "0"], "workers"),
     (["assess", "RUN", "--stage", "FLY"], "no skill 'FLY'"),
     (["assess", "RUN", "--stage", "STRIKE"], "no skill 'STRIKE'"),
 ])

@@ -94,6 +94,8 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
     p.add_argument("--sweep", action="store_true",
                    help="light and target skills: every 22.5 degrees at three distances "
                         "instead of the held-out set")
+    p.add_argument("--workers", type=int, default=1,
+                   help="assess this many skills at once (the report is the same)")
     p.add_argument("--skill", type=_skill_task, action="append", default=[],
                    metavar="NAME=TASK", help="assess skill NAME with TASK (repeatable)")
     p.add_argument("--param", dest="params", type=_param_value, action="append", default=[],
@@ -369,8 +371,13 @@ def cmd_assess(args: argparse.Namespace) -> int:
         genome = load_genome(args.target)
         known = paper_tasks()
     known = with_task(known, dict(args.skill))
-    report = assess(genome, known, seed=args.seed, overrides=dict(args.params),
-                    only=tuple(args.only), sweep=args.sweep)
+    if args.workers < 1:
+        raise InputError("<argument>", "workers", f"must be at least 1, got {args.workers}")
+    from esp.evolve.executors import make_executor
+
+    with make_executor(args.workers) as executor:
+        report = assess(genome, known, seed=args.seed, overrides=dict(args.params),
+                        only=tuple(args.only), sweep=args.sweep, executor=executor)
     report["target"] = str(args.target)
     if args.stage is not None:
         report["stage"], report["creature"] = args.stage, what

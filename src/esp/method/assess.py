@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -250,12 +251,30 @@ def skill_tasks(genome: Genome, known: Mapping[str, tuple[str, Mapping]]) -> lis
     return [(k.name, *known[k.name]) for k in genome.skills if k.name in known]
 
 
+def _assess_item(genome: Genome, seed: int, sweep: bool, item: tuple) -> dict:
+    return assess_skill(genome, *item, seed, sweep)
+
+
+def _lost_row(item: tuple, reason: str) -> dict:
+    """A skill whose assessment's worker process died even alone: a recorded failure."""
+    name, task, params = item
+    criterion = CRITERIA.get(task)
+    return {"skill": name, "task": task, "params": dict(params), "failure": reason,
+            "criterion": criterion.text if criterion else "none (a plugin task)",
+            "trials": 0, "successes": 0, "success_rate": 0.0, "mean_score": 0.0,
+            "results": []}
+
+
 def assess(genome: Genome, known: Mapping[str, tuple[str, Mapping]], *, seed: int = 1,
            overrides: Mapping | None = None, only: Sequence[str] = (),
-           sweep: bool = False) -> dict:
+           sweep: bool = False, executor=None) -> dict:
     """The held-out report of every learned skill, or of those named in `only`: `known`
     maps skill name -> (task, params); `overrides` are task parameters applied to every
-    skill (e.g. duration); `sweep`: on sweep_scenarios instead of the held-out set."""
+    skill (e.g. duration); `sweep`: on sweep_scenarios instead of the held-out set;
+    `executor` (esp.evolve.executors) spreads the skills over workers, with the same
+    report whatever their number."""
+    from esp.evolve.executors import Lost, SerialExecutor
+
     if not genome.skills:
         raise InputError("<genome>", "skills", "the creature has no learned skill to assess")
     learned = [k.name for k in genome.skills]
@@ -263,13 +282,18 @@ def assess(genome: Genome, known: Mapping[str, tuple[str, Mapping]], *, seed: in
         if name not in learned:
             raise InputError("<argument>", "--only", f"the creature has not learned "
                              f"{name!r}; it knows {', '.join(learned)}")
-    skills = []
+    items = []
     for name, task, params in skill_tasks(genome, known):
         if only and name not in only:
             continue
         merged = {**dict(params), **{k: v for k, v in dict(overrides or {}).items()
                                      if k in _param_names(task)}}
-        skills.append(assess_skill(genome, name, task, merged, seed, sweep))
+        get_task(task).parse_params(dict(merged), f"skill {name!r}: params")
+        items.append((name, task, merged))
+    done = (executor or SerialExecutor()).map(partial(_assess_item, genome, seed, sweep),
+                                              items)
+    skills = [_lost_row(item, r.reason) if isinstance(r, Lost) else r
+              for item, r in zip(items, done, strict=True)]
     skipped = [k.name for k in genome.skills if k.name not in known
                and (not only or k.name in only)]
     return {"seed": seed, "sweep": sweep, "skills": skills, "not_assessed": skipped}
