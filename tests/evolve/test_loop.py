@@ -269,6 +269,8 @@ VALIDATED = EvolutionSettings(**{**VARIED.__dict__, "vary_angle": 0.0, "vary_dis
 
 # Varied scenes, validated on floors of other frictions too.
 ON_FLOORS = EvolutionSettings(**{**VARIED.__dict__, "validate_friction": 0.4})
+# Varied scenes, each candidate validated on its own scenes and four fresh draws.
+MORE_DRAWS = EvolutionSettings(**{**VARIED.__dict__, "validation_draws": 5})
 
 
 def test_validation_draws_vary_the_floors_by_validate_friction_on_top_of_the_variation():
@@ -281,8 +283,8 @@ def test_validation_draws_vary_the_floors_by_validate_friction_on_top_of_the_var
         0.0, 0.0, 0.0, 0.25)
 
 
-@pytest.mark.parametrize("settings", [VARIED, VALIDATED, ON_FLOORS],
-                         ids=["varied", "fixed scenes", "other floors"])
+@pytest.mark.parametrize("settings", [VARIED, VALIDATED, ON_FLOORS, MORE_DRAWS],
+                         ids=["varied", "fixed scenes", "other floors", "five draws"])
 def test_a_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_path, settings):
     result = run_into(tmp_path / "run", SerialExecutor(), settings, seeds=[SEEKER])
     last = result.population
@@ -290,7 +292,7 @@ def test_a_stage_s_champion_is_the_best_mean_over_validation_draws(tmp_path, set
     params = result.history[-1].task_params
     requests = [EvalRequest(task=settings.task, params=params, seed=eval_seed(settings.seed))] + [
         EvalRequest(task=settings.task, params=params, seed=validation_seed(settings.seed, d),
-                    variation=settings.validation) for d in (1, 2)]
+                    variation=settings.validation) for d in range(1, settings.validation_draws)]
     means = {i: np.mean([evaluate(last[i].genome, r).fitness for r in requests])
              for i in ranked}
     pick = max(ranked, key=lambda i: (means[i], -ranked.index(i)))

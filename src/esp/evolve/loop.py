@@ -40,10 +40,9 @@ from esp.tasks.evaluate import EvalRequest, Evaluation, evaluate
 EvaluateFn = Callable[[dict, EvalRequest], Evaluation]
 
 # Under scenario variation (or validate_angle): the stage champion is the best mean of
-# this many of the last generation's best over the task's own scenes and this many - 1
-# fresh draws (_validated).
+# this many of the last generation's best over the task's own scenes and
+# validation_draws - 1 fresh draws (_validated).
 VALIDATION_CANDIDATES = 5
-VALIDATION_DRAWS = 3
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -212,7 +211,7 @@ def _validated(settings: EvolutionSettings, population: Sequence[Individual],
     scenes); on fixed scenes the best can be the one fitted closest to them (seed 1's
     FIGHT OR FLIGHT: 0.572 on its four directions, none of eight held out). So the
     VALIDATION_CANDIDATES best of the last generation are each evaluated on the task's
-    own scenes and VALIDATION_DRAWS - 1 fresh draws, and the highest mean wins (ties:
+    own scenes and `validation_draws` - 1 fresh draws, and the highest mean wins (ties:
     the better ranked)."""
     ranked = elite_indices([p.fitness for p in population],
                            min(VALIDATION_CANDIDATES, len(population)))
@@ -220,7 +219,7 @@ def _validated(settings: EvolutionSettings, population: Sequence[Individual],
     requests += [EvalRequest(task=settings.task, params=params,
                              seed=validation_seed(settings.seed, d),
                              variation=settings.validation)
-                 for d in range(1, VALIDATION_DRAWS)]
+                 for d in range(1, settings.validation_draws)]
     results = executor.map(partial(call_evaluate, evaluate_fn),
                            [(population[i].genome, r) for i in ranked for r in requests])
     scores = [score_of(r) for r in results]
