@@ -71,6 +71,20 @@ def test_a_syllabus_that_changes_a_begun_stage_is_refused_and_nothing_changes(
     assert not (after_first_stage / "final.json").exists()
 
 
+def test_a_finished_run_goes_on_with_skills_added_after_its_last(tmp_path):
+    folder = tmp_path / "run"
+    assert run("evolve", "--out", folder, *ARGS).returncode == 0
+    longer = tmp_path / "turns-and-light.toml"
+    longer.write_text(TURNS + '[[skill]]\nname = "TURN TO LIGHT"\ntask = "turn_to_light"\n'
+                      'uses = ["LEFT TURN", "RIGHT TURN"]\n'
+                      'allow = { photoreceptors = true }\n')
+    done = run("resume", folder, "--syllabus", longer)
+    assert done.returncode == 0, done.stderr
+    final = json.loads((folder / "final.json").read_text())
+    assert [k["name"] for k in final["skills"]] == ["FORWARD LOCOMOTION", "LEFT TURN",
+                                                    "RIGHT TURN", "TURN TO LIGHT"]
+
+
 def test_a_plain_evolution_run_takes_no_syllabus(tmp_path):
     folder = tmp_path / "plain"
     killed = run("evolve", "--task", "forward", "--out", folder, "--population", 4,
