@@ -55,6 +55,7 @@ def test_the_stages_not_begun_follow_the_new_syllabus(after_first_stage, tmp_pat
     assert stage_settings(after_first_stage, "LEFT TURN")["elite"] == 3
     (record,) = stored_settings(after_first_stage)["amendments"]
     assert record["source"] == str(amended) and record["after"] == ["FORWARD LOCOMOTION"]
+    assert record["content"] != record["was_content"]
 
 
 def test_a_syllabus_that_changes_a_begun_stage_is_refused_and_nothing_changes(

@@ -10,6 +10,8 @@ settings, with a record of each amendment, so later resumes go on under it.
 
 from __future__ import annotations
 
+import hashlib
+import json
 from dataclasses import replace
 
 from esp.errors import InputError
@@ -60,11 +62,19 @@ def amend_plan(plan: RunPlan, syllabus: Syllabus, store: RunStore) -> RunPlan:
     return new
 
 
+def fingerprint(syllabus: Syllabus) -> str:
+    """A short hash of a syllabus's content: a built-in one keeps its name when it
+    changes, so the record says which version a run went on with."""
+    text = json.dumps(syllabus_to_dict(syllabus), sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+
 def write_amendment(store: RunStore, old: RunPlan, new: RunPlan) -> None:
     """Store `new` as the run's plan, keeping the list of amendments made so far."""
     settings = plan_to_dict(new)
     record = store.settings().get("amendments", [])
-    settings["amendments"] = [*record, {"source": new.syllabus.source,
-                                        "was": old.syllabus.source,
-                                        "after": list(begun_skills(old, store))}]
+    settings["amendments"] = [*record, {
+        "source": new.syllabus.source, "content": fingerprint(new.syllabus),
+        "was": old.syllabus.source, "was_content": fingerprint(old.syllabus),
+        "after": list(begun_skills(old, store))}]
     store.replace_settings(settings)
