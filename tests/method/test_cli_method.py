@@ -224,6 +224,19 @@ def test_collect_writes_each_stage_champion_the_final_creature_and_their_assessm
     assert again["stages"] == report["stages"] and again["final"] == report["final"]
 
 
+def test_collect_with_the_sweep_reports_the_final_creature_on_it(finished, tmp_path):
+    out = tmp_path / "zoo" / "turns"
+    assert main(["collect", str(finished), "--out", str(out), "--sweep", "--workers",
+                 "2"]) == 0
+    report = json.loads((out / "assess.json").read_text())
+    # the body skills' sweep is their held-out set: the same figures, over two workers
+    assert report["sweep"]["sweep"] is True
+    assert report["sweep"]["skills"] == report["final"]["skills"]
+    assert "on the sweep (`esp assess --sweep`)" in (out / "README.md").read_text()
+    assert main(["collect", str(out), "--rescore"]) == 0
+    assert json.loads((out / "assess.json").read_text())["sweep"] == report["sweep"]
+
+
 def test_collect_refuses_a_run_that_has_not_finished(tmp_path, capsys):
     out = tmp_path / "run"
     assert main(["evolve", "--syllabus", "turns", "--out", str(out), *TINY,

@@ -113,6 +113,10 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    "with are taken from there")
     p.add_argument("--rescore", action="store_true", help="score and assess a collected "
                    "folder's creatures again with today's tasks, in place")
+    p.add_argument("--sweep", action="store_true", help="also assess the final creature "
+                   "on the sweep (esp assess --sweep)")
+    p.add_argument("--workers", type=int, default=1,
+                   help="assess the final creature's skills this many at once")
     handlers["collect"] = cmd_collect
 
     p = sub.add_parser("forget", help="write the creature as it was before it learned a "
@@ -400,7 +404,13 @@ def cmd_collect(args: argparse.Namespace) -> int:
         return 0
     if args.out is None:
         raise InputError("<argument>", "out", "give the folder to write (--out DIR)")
-    report = collect(args.run, args.out, seed=args.seed, earlier=args.earlier)
+    if args.workers < 1:
+        raise InputError("<argument>", "workers", f"must be at least 1, got {args.workers}")
+    from esp.evolve.executors import make_executor
+
+    with make_executor(args.workers) as executor:
+        report = collect(args.run, args.out, seed=args.seed, earlier=args.earlier,
+                         sweep=args.sweep, executor=executor)
     print(f"{len(report['stages'])} stage champions, final.json, assess.json and README.md "
           f"written to {args.out}")
     return 0

@@ -180,9 +180,12 @@ def earlier_stages(records: list[dict], plan, earlier: Path) -> list[dict]:
     return out
 
 
-def collect(folder: Path, out: Path, seed: int = 1, earlier: Path | None = None) -> dict:
+def collect(folder: Path, out: Path, seed: int = 1, earlier: Path | None = None,
+            sweep: bool = False, executor=None) -> dict:
     """Write the zoo entry of a finished syllabus run (module docstring); returns the
-    report written to assess.json."""
+    report written to assess.json. With `sweep` the final creature is also assessed on
+    the sweep (esp.method.assess.sweep_scenarios), reported as `sweep`; `executor`
+    spreads the final creature's skills over workers."""
     plan = finished_plan(folder)
     with RunStore.open(folder, write=False) as store:
         records = stage_records(store, plan)
@@ -202,7 +205,9 @@ def collect(folder: Path, out: Path, seed: int = 1, earlier: Path | None = None)
     save_genome(final, out / "final.json")
     report = {"run": str(folder), "seed": seed, "plan": {
         "syllabus": plan.syllabus.name, "overrides": dict(plan.overrides)},
-        "stages": stages, "final": assess(final, known, seed=seed)}
+        "stages": stages, "final": assess(final, known, seed=seed, executor=executor)}
+    if sweep:
+        report["sweep"] = assess(final, known, seed=seed, sweep=True, executor=executor)
     if earlier is not None:
         report["earlier"] = str(earlier)
     (out / "assess.json").write_text(json.dumps(report, indent=1, allow_nan=False))
@@ -232,7 +237,10 @@ def rescore(folder: Path) -> dict:
         s["fitness"] = evaluate_driven(genome, request, {s["skill"]: 1.0}).fitness
         s["assessment"] = assess(genome, {s["skill"]: known[s["skill"]]},
                                  seed=report["seed"])["skills"][0]
-    report["final"] = assess(load_genome(folder / "final.json"), known, seed=report["seed"])
+    final = load_genome(folder / "final.json")
+    report["final"] = assess(final, known, seed=report["seed"])
+    if report.get("sweep"):
+        report["sweep"] = assess(final, known, seed=report["seed"], sweep=True)
     path.write_text(json.dumps(report, indent=1, allow_nan=False))
     (folder / "README.md").write_text(readme(report))
     return report
@@ -262,4 +270,7 @@ def readme(report: dict) -> str:
                   "--start`): it had learned them before this run, and their file is it."]
     lines += ["", "Held-out assessment of the final creature (`esp assess`):", "", "```",
               table(report["final"]), "```", ""]
+    if report.get("sweep"):
+        lines += ["The final creature on the sweep (`esp assess --sweep`):", "", "```",
+                  table(report["sweep"]), "```", ""]
     return "\n".join(lines)
