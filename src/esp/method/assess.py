@@ -167,8 +167,8 @@ def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
 # The sweep (`esp assess --sweep`): bearings every 360 / SWEEP_BEARINGS degrees, offset
 # by half a step so that none is a training direction, at SWEEP_DISTANCES times the
 # task's distance. The held-out set's few bearings, jittered by 5 degrees, meet nearly
-# the same scenes at every seed; at seed 4 an ATTACK / RETREAT creature passed 20 of 24
-# held-out directions and 25 of 51 sweep ones, another 11 of 24 and 39 of 51
+# the same scenes at every seed: two of seed 4's FIGHT OR FLIGHT creatures passed 20 and
+# 11 of 24 held-out directions, and 25 and 39 of 51 on a grid like this one
 # (docs/results.md).
 SWEEP_BEARINGS = 16
 SWEEP_DISTANCES = (0.6, 1.0, 1.4)
