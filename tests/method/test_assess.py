@@ -120,6 +120,34 @@ def test_two_workers_give_the_report_one_gives(tiny_run, tmp_path):
     assert len(a["skills"]) == 2 and a["skills"] == b["skills"]
 
 
+def test_a_skill_whose_worker_dies_is_a_recorded_failure_and_the_others_are_assessed(
+        tiny_run, monkeypatch):
+    import ctypes
+
+    import esp.method.assess as assess_module
+    from esp.evolve.executors import ProcessExecutor
+    from esp.genome.codec import load_genome
+    from esp.method.collect import finished_plan
+
+    real = assess_module.assess_skill
+
+    def segfault_on_the_light(genome, skill, *rest):
+        if skill == "TURN TO LIGHT":
+            ctypes.string_at(0)  # a real segmentation fault in the worker
+        return real(genome, skill, *rest)
+
+    monkeypatch.setattr(assess_module, "assess_skill", segfault_on_the_light)
+    known = {k.name: (k.task, dict(k.params)) for k in finished_plan(tiny_run).syllabus.skills}
+    # fork: the workers run this test's patched module
+    with ProcessExecutor(2, start_method="fork") as executor:
+        report = assess_module.assess(load_genome(tiny_run / "final.json"), known,
+                                      executor=executor)
+    walk, light = report["skills"]
+    assert walk["skill"] == "FORWARD LOCOMOTION" and walk["failure"] is None
+    assert walk["trials"] == 4
+    assert light["skill"] == "TURN TO LIGHT" and light["failure"] and light["trials"] == 0
+
+
 def test_only_the_named_skills_are_assessed(tiny_run, tmp_path, capsys):
     out = tmp_path / "only.json"
     assert main(["assess", str(tiny_run), "--only", "TURN TO LIGHT", "--json", str(out)]) == 0
