@@ -110,6 +110,8 @@ def _jitter(rng: np.random.Generator, angles, spread: float = 5.0) -> list[float
 # Floors the body skills never trained on (training: friction 1, and with the paper
 # syllabus's friction_spread 0.4 also 0.714 and 1.4), slipperier and grippier.
 HELD_OUT_FRICTIONS = (0.6, 0.8, 1.25, 1.5)
+# The targets each target task meets at every direction, in this order.
+TARGET_KINDS = {"attack": ("disc",), "retreat": ("stack",), "fight_or_flight": ("disc", "stack")}
 # A STRIKE from a walk is also tested after walks of this many seconds and 2, 4 and 6
 # more: in ATTACK the strike takes over after seconds of approach, not one.
 LONG_WALK = 2.5
@@ -152,8 +154,7 @@ def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
         angles = {"attack": (45.0, -45.0, 135.0, -135.0),
                   "retreat": (10.0, -10.0, 35.0, -35.0, 90.0, -90.0, 180.0),
                   "fight_or_flight": (45.0, -45.0, 135.0, -135.0)}[task]
-        kinds = {"attack": ("disc",), "retreat": ("stack",),
-                 "fight_or_flight": ("disc", "stack")}[task]
+        kinds = TARGET_KINDS[task]
         for d in (params.distance * 0.6, params.distance * 1.4):
             for a in _jitter(rng, angles):
                 sc += [target_scenario(params, k, a, distance=d) for k in kinds]
@@ -188,10 +189,9 @@ def sweep_scenarios(task: str, params, seed: int = 1) -> list[Scenario]:
     sc: list[Scenario] = []
     for factor in SWEEP_DISTANCES:
         d = params.distance * factor
-        if task in ("attack", "retreat", "fight_or_flight"):
-            kinds = {"attack": ("disc",), "retreat": ("stack",),
-                     "fight_or_flight": ("disc", "stack")}[task]
-            sc += [target_scenario(params, k, a, distance=d) for a in bearings for k in kinds]
+        if task in TARGET_KINDS:
+            sc += [target_scenario(params, k, a, distance=d) for a in bearings
+                   for k in TARGET_KINDS[task]]
         else:
             sc += light_scenarios(params, bearings, distance=d, prefix="sweep")
     held = heldout_scenarios(task, params, seed)
