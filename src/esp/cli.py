@@ -278,8 +278,9 @@ def cmd_show(args: argparse.Namespace) -> int:
 # where the stage validates), the one a syllabus run went on with, and that one with its
 # skill encapsulated (scored with its sigma at 1), and where every attempt at a skill
 # missed its target, the best scored again on the attempts' common scenes
-# (esp.method.attempts).
-CHAMPION_KINDS = ("best", "picked", "encapsulated", "compared")
+# (esp.method.attempts), and there the share of trials it passed by the assessment's
+# criterion ("checked", a fitness between 0 and 1).
+CHAMPION_KINDS = ("best", "picked", "encapsulated", "compared", "checked")
 
 
 def _setting_text(value) -> str:

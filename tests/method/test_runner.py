@@ -230,3 +230,61 @@ def test_a_stage_with_copies_starts_from_the_creature_and_from_its_copy(tmp_path
     own = [n for n in forward["nodes"] if next(
         b for b in before["brain"] if b["id"] == n)["type"] != "gate"]
     assert len(seeds[1]["brain"]) == len(before["brain"]) + len(own)
+
+
+def _forward_only(target_success):
+    import dataclasses
+
+    turns = load_syllabus("turns")
+    first = dataclasses.replace(turns.skills[0], target_success=target_success)
+    return dataclasses.replace(turns, skills=(first,), pandemonium=())
+
+
+def test_an_attempt_that_meets_its_fitness_but_fails_the_criterion_is_tried_again(tmp_path):
+    from esp.method.assess import success_rate
+
+    # Every attempt meets the fitness target 0; the random walkers of a tiny run pass
+    # none of the criterion's trials (a body length per second), so asking for all of
+    # them runs the second attempt, and the better share goes on.
+    p = RunPlan(syllabus=_forward_only(1.0), overrides={**TINY, "target_fitness": 0.0,
+                                                         "validate_friction": 0.25})
+    assert run(tmp_path / "strict", p).status == "finished"
+    with RunStore.open(tmp_path / "strict", write=False) as store:
+        ids = {s["name"]: s["id"] for s in store.stages()}
+        assert list(ids) == ["FORWARD LOCOMOTION", "FORWARD LOCOMOTION (attempt 2)"]
+        checked = {n: store.champion(i, "checked")[1] for n, i in ids.items()}
+        compared = {n: store.champion(i, "compared")[1] for n, i in ids.items()}
+        best = {n: store.champion(i, "best")[1] for n, i in ids.items()}
+        picked = [store.champion(i, "picked") for i in ids.values()]
+    assert checked["FORWARD LOCOMOTION"].fitness < 1.0
+    requests = choice_requests(stage_settings(p, 0, 0))
+    for n in ids:
+        found = [evaluate(best[n].genome, r) for r in requests]
+        assert checked[n].fitness == pytest.approx(
+            sum(success_rate("forward", e) for e in found) / len(found), abs=1e-12)
+        assert compared[n].fitness == pytest.approx(
+            sum(e.fitness for e in found) / len(found), abs=1e-12)
+    winner = max(ids, key=lambda n: (checked[n].fitness, compared[n].fitness,
+                                     n == "FORWARD LOCOMOTION"))
+    went_on = next(c for c in picked if c is not None)[1]
+    assert went_on.genome == best[winner].genome
+    # Without target_success the first attempt meeting its fitness goes on at once.
+    lenient = RunPlan(syllabus=_forward_only(None), overrides=p.overrides)
+    run(tmp_path / "lenient", lenient)
+    with RunStore.open(tmp_path / "lenient", write=False) as store:
+        assert [s["name"] for s in store.stages()] == ["FORWARD LOCOMOTION"]
+        assert store.champion(store.stages()[0]["id"], "checked") is None
+
+
+def test_target_success_is_a_share_of_trials(tmp_path):
+    from esp.errors import InputError
+    from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
+
+    doc = syllabus_to_dict(_forward_only(0.8))
+    assert doc["skill"][0]["target_success"] == 0.8
+    assert syllabus_from_dict(doc, "x.toml").skills[0].target_success == 0.8
+    assert "target_success" not in syllabus_to_dict(_forward_only(None))["skill"][0]
+    for bad in (0, 1.5, "most", True):
+        doc["skill"][0]["target_success"] = bad
+        with pytest.raises(InputError, match=r"x\.toml.*target_success.*share of trials"):
+            syllabus_from_dict(doc, "x.toml")

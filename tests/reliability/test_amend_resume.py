@@ -58,16 +58,19 @@ def test_the_stages_not_begun_follow_the_new_syllabus(after_first_stage, tmp_pat
     assert record["content"] != record["was_content"]
 
 
+@pytest.mark.parametrize("new, field", [
+    ("evolution = { target_fitness = 0.5 }", "evolution"),
+    # a key the run's own plan does not have at all
+    ("evolution = { target_fitness = 0.4 }\ntarget_success = 0.8", "target_success")])
 def test_a_syllabus_that_changes_a_begun_stage_is_refused_and_nothing_changes(
-        after_first_stage, tmp_path):
+        after_first_stage, tmp_path, new, field):
     before = stored_settings(after_first_stage)
     changed = tmp_path / "turns-changed.toml"
-    changed.write_text(TURNS.replace("evolution = { target_fitness = 0.4 }",
-                                     "evolution = { target_fitness = 0.5 }", 1))
+    changed.write_text(TURNS.replace("evolution = { target_fitness = 0.4 }", new, 1))
     refused = run("resume", after_first_stage, "--syllabus", changed)
     assert refused.returncode == 2
     assert str(changed) in refused.stderr and "FORWARD LOCOMOTION" in refused.stderr
-    assert "evolution" in refused.stderr
+    assert field in refused.stderr and "the run has begun this stage" in refused.stderr
     assert stored_settings(after_first_stage) == before
     assert not (after_first_stage / "final.json").exists()
 

@@ -43,7 +43,8 @@ def amend_plan(plan: RunPlan, syllabus: Syllabus, store: RunStore) -> RunPlan:
             have = new_skills[i]["name"] if i < len(new_skills) else "nothing"
             raise InputError(source, f"skill {i + 1}", f"the run has begun {name!r} there; "
                              f"this syllabus has {have!r}")
-        changed = sorted(k for k in old_skills[i] if old_skills[i][k] != new_skills[i][k])
+        changed = sorted(k for k in old_skills[i].keys() | new_skills[i].keys()
+                         if old_skills[i].get(k) != new_skills[i].get(k))
         if changed:
             raise InputError(source, f"skill {name!r}", "the run has begun this stage, so it "
                              f"must stay as the run has it ({', '.join(changed)} differ)")

@@ -22,7 +22,7 @@ from esp.errors import InputError
 from esp.genome.types import Genome
 from esp.method.control import evaluate_driven
 from esp.sim.world import Scene
-from esp.tasks.evaluate import EvalRequest
+from esp.tasks.evaluate import EvalRequest, Evaluation
 from esp.tasks.fight import FightParams, dark_scenario, target_scenario
 from esp.tasks.light import light_scenarios, moving_light
 from esp.tasks.registry import Scenario, get_task
@@ -101,6 +101,27 @@ PAPER_TASKS = {
     "ATTACK": "attack", "TURN FROM LIGHT": "turn_from_light", "RETREAT": "retreat",
     "FIGHT OR FLIGHT": "fight_or_flight",
 }
+
+
+def trial_successes(task: str, scene_successes: Sequence[bool]) -> list[bool]:
+    """Per trial, whether it succeeded, from the per-scene verdicts in the task's order:
+    FIGHT OR FLIGHT's trial is a direction, its disc scene and its stack scene both right."""
+    if task == "fight_or_flight":
+        return [all(scene_successes[k:k + 2]) for k in range(0, len(scene_successes), 2)]
+    return list(scene_successes)
+
+
+def success_rate(task: str, ev) -> float | None:
+    """The share of an evaluation's trials that meet the task's criterion (0 for a failed
+    or lost evaluation); None for a task without one (a plugin's)."""
+    criterion = CRITERIA.get(task)
+    if criterion is None:
+        return None
+    if not isinstance(ev, Evaluation) or ev.failure:
+        return 0.0
+    trials = trial_successes(task, [bool(criterion.test(r))
+                                    for r in ev.details.get("scenarios", [])])
+    return sum(trials) / len(trials) if trials else 0.0
 
 
 def _jitter(rng: np.random.Generator, angles, spread: float = 5.0) -> list[float]:
@@ -215,12 +236,7 @@ def assess_skill(genome: Genome, skill: str, task: str, params: Mapping, seed: i
         rows.append({"scenario": figures["scenario"], "score": figures["score"],
                      "success": ok, "figures": _plain({k: v for k, v in figures.items()
                                                        if k not in ("scenario", "score")})})
-    if task == "fight_or_flight":
-        # success is per direction: the disc run and the stack run both right
-        pairs = [rows[k:k + 2] for k in range(0, len(rows), 2)]
-        trials = [all(r["success"] for r in p) for p in pairs]
-    else:
-        trials = [r["success"] for r in rows]
+    trials = trial_successes(task, [r["success"] for r in rows])
     n = len(trials) if not ev.failure else len(scenarios)
     return {"skill": skill, "task": task, "params": dict(params), "failure": ev.failure,
             "criterion": criterion.text if criterion else "none (a plugin task)",

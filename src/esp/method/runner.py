@@ -3,9 +3,11 @@
 Each syllabus skill is one stage: a full evolution (esp.evolve.loop.evolve) whose
 generation 0 is the previous stage's chosen creature plus mutants of it made under the
 stage's Permissions (the first stage starts from random creatures, or from a given
-one). A stage with a target fitness that it misses is tried again, as a fresh evolution
-with its own seed, up to `attempts` times; if every attempt misses, the best attempt goes
-on, compared with the others on one common set of scenes (esp.method.attempts). Its
+one). A stage with a target fitness that it misses (or, with `target_success`, whose
+champion fails too many trials by the assessment's criterion) is tried again, as a fresh
+evolution with its own seed, up to `attempts` times; if every attempt misses, the best
+attempt goes on, compared with the others on one common set of scenes
+(esp.method.attempts). Its
 champion (or, with pick "ask", the candidate a person picks with `esp pick`) is
 encapsulated (esp.method.encapsulate) and seeds the next stage. After the first skill
 whose task is `forward`, the locomotion direction is measured (esp.method.control).
@@ -23,6 +25,7 @@ import json
 import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -35,7 +38,7 @@ from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_
 from esp.genome.codec import genome_from_dict, genome_to_dict, save_genome
 from esp.genome.mutate import Permissions
 from esp.genome.types import Genome
-from esp.method.attempts import chosen_attempt
+from esp.method.attempts import chosen_attempt, common_set_figures, passes_check
 from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
 from esp.method.encapsulate import copy_skill, encapsulate
 from esp.method.syllabus import (
@@ -272,8 +275,9 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             seed_doc = _with_gait_peak(seed_doc, stage_settings(plan, i, 1),
                                        _rivals(syllabus, skill.name),
                                        _users(plan, skill.name))
-        results = []
+        results, stage_ids = [], {}
         evaluate_fn = stage_evaluate(skill, syllabus, plan.plugins)
+        common = stage_settings(plan, i, 0)  # the attempts' common set (esp.method.attempts)
         for a in range(1, skill.attempts + 1):
             settings = stage_settings(plan, i, a)
             if on_stage is not None:
@@ -284,14 +288,15 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                             seeds=_stage_seeds(seed_doc, skill, syllabus),
                             on_generation=on_generation)
             results.append((a, result))
-            if result.reached_target or settings.target_fitness is None:
+            stage_ids[a] = store.stage(stage_name(skill.name, a), settings_to_dict(settings))
+            if settings.target_fitness is None or passes_check(
+                    result, skill.target_success,
+                    partial(common_set_figures, store, stage_ids[a], common, executor,
+                            evaluate_fn, True)):
                 break
-        stage_ids = {a: store.stage(stage_name(skill.name, a),
-                                    settings_to_dict(stage_settings(plan, i, a)))
-                     for a, _ in results}
-        attempt = chosen_attempt(results, store=store, stage_ids=stage_ids,
-                                 settings=stage_settings(plan, i, 0), executor=executor,
-                                 evaluate_fn=evaluate_fn)
+        attempt = chosen_attempt(results, store=store, stage_ids=stage_ids, settings=common,
+                                 executor=executor, evaluate_fn=evaluate_fn,
+                                 target_success=skill.target_success)
         settings = stage_settings(plan, i, attempt)
         stage_id = stage_ids[attempt]
         picked = store.champion(stage_id, "picked")

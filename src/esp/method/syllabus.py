@@ -14,6 +14,8 @@ A syllabus is TOML (docs/method.md has the full format):
     allow = { muscles = true }       # what evolution may add: muscles, photoreceptors, body
     evolution = { generations = 40, target_fitness = 0.3 }   # settings for this stage
     attempts = 2                     # independent tries while the target is missed
+    target_success = 0.8             # ... or while the champion passes fewer of the
+                                     # common set's trials by the assessment's criterion
     copies = ["FORWARD LOCOMOTION"]  # earlier skills half of generation 0 starts from,
                                      # as unlocked copies (esp.method.encapsulate.copy_skill)
     swapped_copies = []              # the same, the copy's wires into the two mirror-image
@@ -38,7 +40,7 @@ from esp.tasks.registry import get_task, load_plugins
 
 _TOP_KEYS = {"name", "description", "defaults", "skill", "pandemonium"}
 _SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies",
-               "swapped_copies"}
+               "swapped_copies", "target_success"}
 _ALLOW_KEYS = ("muscles", "photoreceptors", "body")
 # Settings a skill may not set in `evolution`: they come from `task` and `params`, or
 # (workers, executor) never change results and belong to the command line.
@@ -68,6 +70,7 @@ class SkillSpec:
     attempts: int = 1
     copies: tuple[str, ...] = ()
     swapped_copies: tuple[str, ...] = ()
+    target_success: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -112,15 +115,20 @@ class Syllabus:
 
 
 def syllabus_to_dict(s: Syllabus) -> dict:
-    """The TOML-shaped document `syllabus_from_dict` reads back."""
+    """The TOML-shaped document `syllabus_from_dict` reads back (an unset
+    target_success is left out, as a TOML file leaves it)."""
+    def skill(k: SkillSpec) -> dict:
+        out = {"name": k.name, "task": k.task, "uses": list(k.uses), "params": dict(k.params),
+               "evolution": dict(k.evolution), "attempts": k.attempts,
+               "copies": list(k.copies), "swapped_copies": list(k.swapped_copies),
+               "allow": {a: getattr(k.allow, a) for a in _ALLOW_KEYS}}
+        if k.target_success is not None:
+            out["target_success"] = k.target_success
+        return out
+
     return {"name": s.name, "description": s.description, "defaults": dict(s.defaults),
             "pandemonium": [list(g) for g in s.pandemonium],
-            "skill": [{"name": k.name, "task": k.task, "uses": list(k.uses),
-                       "params": dict(k.params), "evolution": dict(k.evolution),
-                       "attempts": k.attempts, "copies": list(k.copies),
-                       "swapped_copies": list(k.swapped_copies),
-                       "allow": {a: getattr(k.allow, a) for a in _ALLOW_KEYS}}
-                      for k in s.skills]}
+            "skill": [skill(k) for k in s.skills]}
 
 
 def builtin_names() -> list[str]:
@@ -251,6 +259,11 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     attempts = raw.get("attempts", 1)
     if isinstance(attempts, bool) or not isinstance(attempts, int) or attempts < 1:
         bad(f"{where}.attempts", f"must be an integer >= 1, got {attempts!r}")
+    target_success = raw.get("target_success")
+    if target_success is not None and (isinstance(target_success, bool) or not isinstance(
+            target_success, int | float) or not 0.0 < target_success <= 1.0):
+        bad(f"{where}.target_success", f"must be a share of trials in (0, 1], got "
+            f"{target_success!r}")
     copies = raw.get("copies", [])
     if not isinstance(copies, list) or not all(isinstance(c, str) for c in copies):
         bad(f"{where}.copies", "expected a list of skill names")
@@ -272,7 +285,8 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
             "joints are locked once it is encapsulated (section 3.2)")
     return SkillSpec(name=name, task=task, params=dict(params), uses=tuple(uses),
                      allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
-                     copies=tuple(copies), swapped_copies=tuple(swapped))
+                     copies=tuple(copies), swapped_copies=tuple(swapped),
+                     target_success=None if target_success is None else float(target_success))
 
 
 def mirrored_uses(skill: SkillSpec, skills: Sequence[SkillSpec]) -> tuple[str, str] | None:
