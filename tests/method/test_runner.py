@@ -208,6 +208,33 @@ def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
     assert _every_direction("strike", settings.params_at(0)) == settings.params_at(0)
 
 
+def test_a_press_within_a_body_length_of_the_target_is_no_part_of_the_gait():
+    from pathlib import Path
+
+    from esp.method.control import _approach_press, drive_nodes
+    from esp.tasks.evaluate import EvalRequest, prepare, run_scenario
+    from esp.tasks.fight import target_scenario
+    from esp.tasks.registry import get_task
+
+    # ATTACK counts a strong press within a body length of the disc as a hit, so only
+    # the approach's presses further out set the level a strike must clear.
+    walker = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "paper-s1"
+                         / "05-move-to-light.json")
+    raw = {"duration": 4.0, "settle": 0.5}
+    params = get_task("attack").parse_params(dict(raw))
+    presses = {}
+    for distance in (0.0, 8.0):
+        scene = target_scenario(params, "disc", 0.0, distance=distance)
+        _, _, _, built, brain = prepare(walker, EvalRequest(task="attack", params=raw),
+                                        [scene])
+        result = run_scenario(built, brain, scene,
+                              drive=drive_nodes(walker, {"MOVE TO LIGHT": 1.0}))
+        presses[distance] = (_approach_press(result, scene, built), result.max_floor_force)
+    on_disc, far = presses[0.0], presses[8.0]
+    assert on_disc[1] > 0 and on_disc[0] == 0.0  # walking on the disc all along
+    assert far[0] == far[1]  # never near it: every press counts
+
+
 def test_a_stage_with_copies_starts_from_the_creature_and_from_its_copy(tmp_path):
     import dataclasses
     import sqlite3

@@ -103,8 +103,9 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
     task's floors for GAIT_SECONDS (`params` are STRIKE's) and over the scenarios of
     each (task, params) in `scenes` -- the tasks that will use the strike, whose light
     or target an approach may walk at harder than it walks in the dark (targets at
-    GAIT_DIRECTIONS directions, where the task has `directions`). None for a creature
-    with none of those skills or whose rollouts fail."""
+    GAIT_DIRECTIONS directions, where the task has `directions`), there only while the
+    creature is more than a body length from the target (`_approach_press`). None for a
+    creature with none of those skills or whose rollouts fail."""
     from esp.tasks.registry import body_weight
 
     requests = [EvalRequest(task="strike", params={**dict(params or {}),
@@ -122,8 +123,27 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
                                       drive=drive_nodes(genome, {skill.name: 1.0}))
                 if result.failure:
                     return None
-                peaks.append(float(result.max_floor_force) / body_weight(built))
+                peaks.append(_approach_press(result, scenario, built) / body_weight(built))
     return max(peaks, default=None)
+
+
+def _approach_press(result, scenario, built) -> float:
+    """A rollout's hardest 50-ms press after settling, N; with a target in the scene,
+    only while the centre of mass is more than a body length from the target's edge.
+    ATTACK counts a strong press that close as a hit (its criterion: within one body
+    length), so it is not a step a strike must stand out from; seed 7's MOVE TO LIGHT
+    pressed 3.3 to 4.0 body weights in 16 of 17 approaches and 6.68 once, on top of the
+    disc, which set ATTACK's level over every blow its STRIKE had."""
+    from esp.tasks.fight import edge_distance
+    from esp.tasks.light import measured
+
+    if not scenario.scene.targets:
+        return float(result.max_floor_force)
+    length = float(built.plan.body_length)
+    start = measured(result, scenario.settle)
+    far = [float(result.floor_peak[k]) for k in range(start, len(result.times))
+           if edge_distance(result.com[k], scenario, result) > length]
+    return max(far, default=0.0)
 
 
 def _every_direction(task: str, params: Mapping) -> dict:
