@@ -303,7 +303,7 @@ def test_an_attempt_that_meets_its_fitness_but_fails_the_criterion_is_tried_agai
         assert store.champion(store.stages()[0]["id"], "checked") is None
 
 
-def test_target_success_is_a_share_of_trials(tmp_path):
+def test_target_success_is_a_share_of_trials():
     from esp.errors import InputError
     from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
 
