@@ -161,6 +161,13 @@ def test_approach_credit_shapes_attack_by_paying_for_coming_closer_without_a_str
     (figures,) = shaped.details["scenarios"]
     assert plain.details["scenarios"][0]["score"] == 0.0 and figures["impact"] is False
     assert 0.0 < figures["score"] <= 0.5
+    # The credit is for the nearest approach, which both runs report in body lengths.
+    from esp.body.express import express
+
+    closest = plain.details["scenarios"][0]["closest_body_lengths"]
+    assert figures["closest_body_lengths"] == closest
+    nearest = closest * express(seeker).body_length
+    assert figures["score"] == pytest.approx(0.5 * (1.0 - nearest / figures["start_distance"]))
 
 
 def test_an_impact_must_beat_the_creature_s_own_gait_peak():

@@ -172,14 +172,17 @@ def attack_score(params, scenario, result, built, twins) -> tuple[float, dict]:
              else edge_distance(result.impact_com, scenario, result))
     scale = min(d0, params.miss_lengths * length) if params.miss_lengths > 0 else d0
     fitness = 0.0 if passive else attack_fitness(d_hit, scale)
+    start = measured(result, scenario.settle)
+    # How near it came tells a missed approach from a strike that never came.
+    closest = min((edge_distance(c, scenario, result) for c in np.asarray(result.com)[start:]),
+                  default=d0)
     if d_hit is None and params.approach_credit > 0 and not passive:
-        start = measured(result, scenario.settle)
-        closest = min(edge_distance(c, scenario, result) for c in np.asarray(result.com)[start:])
         fitness = params.approach_credit * attack_fitness(closest, d0)
     return fitness, {"impact": d_hit is not None, "passive_impact": passive,
                      "impact_level_body_weights": scenario.impact_ratio,
                      "start_distance": d0, "impact_distance": d_hit,
                      "impact_body_lengths": None if d_hit is None else d_hit / length,
+                     "closest_body_lengths": closest / length,
                      "destroyed": result.destroyed}
 
 
