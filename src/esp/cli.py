@@ -280,7 +280,7 @@ def cmd_show(args: argparse.Namespace) -> int:
 # missed its target, the best scored again on the attempts' common scenes
 # (esp.method.attempts), and there the share of trials it passed by the assessment's
 # criterion ("checked", a fitness between 0 and 1).
-CHAMPION_KINDS = ("best", "picked", "encapsulated", "compared", "checked")
+CHAMPION_KINDS = ("best", "fame", "picked", "encapsulated", "compared", "checked")
 
 
 def _setting_text(value) -> str:

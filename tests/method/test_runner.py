@@ -315,3 +315,65 @@ def test_target_success_is_a_share_of_trials():
         doc["skill"][0]["target_success"] = bad
         with pytest.raises(InputError, match=r"x\.toml.*target_success.*share of trials"):
             syllabus_from_dict(doc, "x.toml")
+
+
+def test_hall_of_fame_takes_the_champion_from_the_last_generations_bests(tmp_path):
+    import dataclasses
+
+    from esp.method.assess import success_rate
+    from esp.method.attempts import fame_candidates
+
+    syllabus = _forward_only(None)
+    skill = dataclasses.replace(syllabus.skills[0], hall_of_fame=3, attempts=1)
+    p = RunPlan(syllabus=dataclasses.replace(syllabus, skills=(skill,)),
+                overrides={**TINY, "generations": 4, "target_fitness": None,
+                           "validate_friction": 0.25})
+    assert run(tmp_path / "fame", p).status == "finished"
+    with RunStore.open(tmp_path / "fame", write=False) as store:
+        (sid,) = [s["id"] for s in store.stages()]
+        settings = stage_settings(p, 0, 1)
+        candidates = fame_candidates(store, sid, settings, 3)
+        fame = store.champion(sid, "fame")
+        picked = store.champion(sid, "picked")
+        loop_best = store.champion(sid, "best")
+    # The loop's champion, then generations 3, 2, 1's bests, each genome once.
+    assert candidates[0][1].genome == loop_best[1].genome
+    assert [g for g, _ in candidates[1:]] == sorted({g for g, _ in candidates[1:]},
+                                                    reverse=True)
+    assert {g for g, _ in candidates[1:]} <= {1, 2, 3} and len(candidates) >= 2
+    requests = choice_requests(settings)  # the attempt's own draws, not the common set
+    assert requests != choice_requests(stage_settings(p, 0, 0))
+    figures = []
+    for _, row in candidates:
+        found = [evaluate(row.genome, r) for r in requests]
+        figures.append((sum(success_rate("forward", e) for e in found) / len(found),
+                        sum(e.fitness for e in found) / len(found)))
+    k = max(range(len(candidates)), key=lambda k: (*figures[k], -k))
+    assert (fame[0], fame[1].genome) == (candidates[k][0], candidates[k][1].genome)
+    assert fame[1].fitness == pytest.approx(figures[k][0], abs=1e-12)
+    assert picked[1].genome == fame[1].genome  # the fame champion is the one that goes on
+    # Without the key the loop's champion goes on and no fame champion is kept.
+    plain = RunPlan(syllabus=dataclasses.replace(syllabus, skills=(
+        dataclasses.replace(skill, hall_of_fame=None),)), overrides=p.overrides)
+    run(tmp_path / "plain", plain)
+    with RunStore.open(tmp_path / "plain", write=False) as store:
+        (sid,) = [s["id"] for s in store.stages()]
+        assert store.champion(sid, "fame") is None
+        assert store.champion(sid, "picked")[1].genome == store.champion(sid, "best")[1].genome
+
+
+def test_hall_of_fame_is_a_number_of_generations():
+    import dataclasses
+
+    from esp.errors import InputError
+    from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
+
+    syllabus = _forward_only(None)
+    doc = syllabus_to_dict(dataclasses.replace(syllabus, skills=(
+        dataclasses.replace(syllabus.skills[0], hall_of_fame=25),)))
+    assert syllabus_from_dict(doc, "x.toml").skills[0].hall_of_fame == 25
+    assert "hall_of_fame" not in syllabus_to_dict(syllabus)["skill"][0]
+    for bad in (0, 2.5, "all", True):
+        doc["skill"][0]["hall_of_fame"] = bad
+        with pytest.raises(InputError, match=r"x\.toml.*hall_of_fame.*generations"):
+            syllabus_from_dict(doc, "x.toml")

@@ -23,10 +23,25 @@ of every scene well enough: seed 1's ATTACK met its 0.5 and struck within a body
 in 17 of 27 held-out scenes. The share is kept as the attempt's "checked" champion.
 When no attempt passes both, the highest share goes on (then the highest mean, then the
 earlier attempt).
+
+A skill with `hall_of_fame = N` takes each attempt's champion from a wider field than
+the loop's last generation: the best of each of the attempt's last N generations under
+the task's final parameters (after shaping), with the loop's champion, each scored on
+the attempt's own scenes and CHOICE_DRAWS fresh draws of its validation variation
+(seeded by the attempt, so not the common set the check and the comparison use). The
+highest share passed by the assessment's criterion wins (then the highest mean; ties:
+the loop's champion, then the later generation). Under scenario variation a
+generation's best met one draw, and the last generation can be a poor one: the bests
+of seed 7's last 25 ATTACK generations passed 5 to 31 of the 49-scene sweep, and their
+shares of the common set followed it (0.2 for the two at 5, 0.60 to 0.71 for those at
+27 to 31). The winner is kept as the attempt's
+"fame" champion (its figure is the share, or the mean for a task with no criterion) and
+stands for the attempt from then on.
 """
 
 from __future__ import annotations
 
+import json
 import statistics
 from collections.abc import Callable, Sequence
 from functools import partial
@@ -35,7 +50,7 @@ from esp.evolve.loop import EvolutionResult, call_evaluate, score_of
 from esp.evolve.population import eval_seed, validation_seed
 from esp.evolve.settings import EvolutionSettings
 from esp.method.assess import CRITERIA, success_rate
-from esp.store.db import RunStore
+from esp.store.db import IndividualRow, RunStore
 from esp.tasks.evaluate import EvalRequest, Evaluation
 
 CHOICE_DRAWS = 6
@@ -54,10 +69,60 @@ def choice_requests(settings: EvolutionSettings) -> list[EvalRequest]:
                     for d in range(1, CHOICE_DRAWS + 1)]
 
 
+def attempt_champion(store: RunStore, stage_id: int) -> tuple[int, IndividualRow] | None:
+    """(generation, row) of the attempt's champion: its "fame" pick if it has one, else
+    the loop's "best"."""
+    return store.champion(stage_id, "fame") or store.champion(stage_id, "best")
+
+
+def fame_candidates(store: RunStore, stage_id: int, settings: EvolutionSettings,
+                    generations: int) -> list[tuple[int, IndividualRow]]:
+    """(generation, row): the loop's champion, then the best of each of the last
+    `generations` generations under the final task parameters, newest first, each
+    genome once."""
+    final = json.dumps(settings.params_at(settings.generations - 1), sort_keys=True)
+    history = [h for h in store.generations(stage_id)
+               if json.dumps(h.task_params, sort_keys=True) == final][-generations:]
+    found = [store.champion(stage_id, "best")]
+    for h in reversed(history):
+        rows = store.individuals(stage_id, h.generation)
+        found.append((h.generation, max(rows, key=lambda r: (r.fitness, -r.index))))
+    out, seen = [], set()
+    for generation, row in found:
+        key = json.dumps(row.genome, sort_keys=True)
+        if key not in seen:
+            seen.add(key)
+            out.append((generation, row))
+    return out
+
+
+def fame_champion(store: RunStore, stage_id: int, settings: EvolutionSettings, executor,
+                  evaluate_fn: Callable[[dict, EvalRequest], Evaluation],
+                  generations: int) -> tuple[int, IndividualRow]:
+    """The attempt's "fame" champion (module docstring), measured once and kept;
+    `settings` are the attempt's own."""
+    kept = store.champion(stage_id, "fame")
+    if kept is not None:
+        return kept
+    candidates = fame_candidates(store, stage_id, settings, generations)
+    requests = choice_requests(settings)  # the attempt's seed: its own draws
+    found = executor.map(partial(call_evaluate, evaluate_fn),
+                         [(row.genome, r) for _, row in candidates for r in requests])
+    n = len(requests)
+    runs = [found[k * n:(k + 1) * n] for k in range(len(candidates))]
+    means = [statistics.fmean(score_of(r) for r in rs) for rs in runs]
+    shares = ([statistics.fmean(success_rate(settings.task, r) for r in rs) for rs in runs]
+              if settings.task in CRITERIA else means)
+    k = max(range(len(candidates)), key=lambda k: (shares[k], means[k], -k))
+    generation, row = candidates[k]
+    store.set_champion(stage_id, "fame", generation, row.index, row.genome, shares[k])
+    return store.champion(stage_id, "fame")
+
+
 def common_set_figures(store: RunStore, stage_id: int, settings: EvolutionSettings,
                        executor, evaluate_fn: Callable[[dict, EvalRequest], Evaluation],
                        need_success: bool) -> tuple[float, float | None]:
-    """(mean score, success share or None) of the attempt's "best" champion on the
+    """(mean score, success share or None) of the attempt's champion on the
     common set (`settings` as for choice_requests), read back from its "compared" and
     "checked" champions when a run already measured them; the share is measured only
     when `need_success` (None for a task without a success criterion)."""
@@ -66,7 +131,7 @@ def common_set_figures(store: RunStore, stage_id: int, settings: EvolutionSettin
     criterion = CRITERIA.get(settings.task)
     if compared is not None and (checked is not None or not need_success or not criterion):
         return compared[1].fitness, checked[1].fitness if checked is not None else None
-    generation, best = store.champion(stage_id, "best")
+    generation, best = attempt_champion(store, stage_id)
     found = executor.map(partial(call_evaluate, evaluate_fn),
                          [(best.genome, r) for r in choice_requests(settings)])
     mean = statistics.fmean(score_of(r) for r in found)

@@ -14,8 +14,10 @@ whose task is `forward`, the locomotion direction is measured (esp.method.contro
 
 Everything lives in the run database, so `esp resume` continues from any point, mid-stage
 included. Stage rows are named after the skill ("LEFT TURN", then "LEFT TURN (attempt 2)",
-...). Champions per stage row: "best" (the loop's), "picked" (chosen to go on), and
-"encapsulated" (after encapsulation, with its fitness measured with its sigma held at 1).
+...). Champions per stage row: "best" (the loop's), "fame" (with `hall_of_fame`: the
+attempt's champion from its last generations' bests, esp.method.attempts), "picked"
+(chosen to go on), and "encapsulated" (after encapsulation, with its fitness measured
+with its sigma held at 1).
 Attempt a of skill i evolves with seed SeedSequence([run seed, i, a]).
 """
 
@@ -38,7 +40,13 @@ from esp.evolve.settings import EvolutionSettings, settings_from_dict, settings_
 from esp.genome.codec import genome_from_dict, genome_to_dict, save_genome
 from esp.genome.mutate import Permissions
 from esp.genome.types import Genome
-from esp.method.attempts import chosen_attempt, common_set_figures, passes_check
+from esp.method.attempts import (
+    attempt_champion,
+    chosen_attempt,
+    common_set_figures,
+    fame_champion,
+    passes_check,
+)
 from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
 from esp.method.encapsulate import copy_skill, encapsulate
 from esp.method.syllabus import (
@@ -289,6 +297,9 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                             on_generation=on_generation)
             results.append((a, result))
             stage_ids[a] = store.stage(stage_name(skill.name, a), settings_to_dict(settings))
+            if skill.hall_of_fame and result.finished:
+                fame_champion(store, stage_ids[a], settings, executor, evaluate_fn,
+                              skill.hall_of_fame)
             if settings.target_fitness is None or passes_check(
                     result, skill.target_success,
                     partial(common_set_figures, store, stage_ids[a], common, executor,
@@ -304,7 +315,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
             if plan.pick == "ask":
                 write_candidates(store, stage_id, skill, settings, plan.candidates)
                 return Outcome(status="paused", waiting=skill.name, stages=tuple(summary))
-            gen, best = store.champion(stage_id, "best")
+            gen, best = attempt_champion(store, stage_id)
             store.set_champion(stage_id, "picked", gen, best.index, best.genome, best.fitness)
             picked = store.champion(stage_id, "picked")
         generation, row = picked

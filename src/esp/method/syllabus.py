@@ -16,6 +16,8 @@ A syllabus is TOML (docs/method.md has the full format):
     attempts = 2                     # independent tries while the target is missed
     target_success = 0.8             # ... or while the champion passes fewer of the
                                      # common set's trials by the assessment's criterion
+    hall_of_fame = 25                # the champion is the best by that criterion of the
+                                     # last 25 generations' bests (esp.method.attempts)
     copies = ["FORWARD LOCOMOTION"]  # earlier skills half of generation 0 starts from,
                                      # as unlocked copies (esp.method.encapsulate.copy_skill)
     swapped_copies = []              # the same, the copy's wires into the two mirror-image
@@ -40,7 +42,7 @@ from esp.tasks.registry import get_task, load_plugins
 
 _TOP_KEYS = {"name", "description", "defaults", "skill", "pandemonium"}
 _SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies",
-               "swapped_copies", "target_success"}
+               "swapped_copies", "target_success", "hall_of_fame"}
 _ALLOW_KEYS = ("muscles", "photoreceptors", "body")
 # Settings a skill may not set in `evolution`: they come from `task` and `params`, or
 # (workers, executor) never change results and belong to the command line.
@@ -71,6 +73,7 @@ class SkillSpec:
     copies: tuple[str, ...] = ()
     swapped_copies: tuple[str, ...] = ()
     target_success: float | None = None
+    hall_of_fame: int | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -116,7 +119,7 @@ class Syllabus:
 
 def syllabus_to_dict(s: Syllabus) -> dict:
     """The TOML-shaped document `syllabus_from_dict` reads back (an unset
-    target_success is left out, as a TOML file leaves it)."""
+    target_success or hall_of_fame is left out, as a TOML file leaves it)."""
     def skill(k: SkillSpec) -> dict:
         out = {"name": k.name, "task": k.task, "uses": list(k.uses), "params": dict(k.params),
                "evolution": dict(k.evolution), "attempts": k.attempts,
@@ -124,6 +127,8 @@ def syllabus_to_dict(s: Syllabus) -> dict:
                "allow": {a: getattr(k.allow, a) for a in _ALLOW_KEYS}}
         if k.target_success is not None:
             out["target_success"] = k.target_success
+        if k.hall_of_fame is not None:
+            out["hall_of_fame"] = k.hall_of_fame
         return out
 
     return {"name": s.name, "description": s.description, "defaults": dict(s.defaults),
@@ -264,6 +269,9 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
             target_success, int | float) or not 0.0 < target_success <= 1.0):
         bad(f"{where}.target_success", f"must be a share of trials in (0, 1], got "
             f"{target_success!r}")
+    fame = raw.get("hall_of_fame")
+    if fame is not None and (isinstance(fame, bool) or not isinstance(fame, int) or fame < 1):
+        bad(f"{where}.hall_of_fame", f"must be a number of generations >= 1, got {fame!r}")
     copies = raw.get("copies", [])
     if not isinstance(copies, list) or not all(isinstance(c, str) for c in copies):
         bad(f"{where}.copies", "expected a list of skill names")
@@ -286,7 +294,8 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     return SkillSpec(name=name, task=task, params=dict(params), uses=tuple(uses),
                      allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
                      copies=tuple(copies), swapped_copies=tuple(swapped),
-                     target_success=None if target_success is None else float(target_success))
+                     target_success=None if target_success is None else float(target_success),
+                     hall_of_fame=fame)
 
 
 def mirrored_uses(skill: SkillSpec, skills: Sequence[SkillSpec]) -> tuple[str, str] | None:
