@@ -106,6 +106,10 @@ def test_a_stage_of_an_unfinished_run_is_assessed_with_the_figures_judged(tiny_r
                  "--json", str(out)]) == 0
     assert "the best so far of 'TURN TO LIGHT' (generation 0" in capsys.readouterr().out
     assert [s["skill"] for s in json.loads(out.read_text())["skills"]] == ["TURN TO LIGHT"]
+    # Any attempt's champion, whether or not it went on, encapsulated as the runner does.
+    assert main(["assess", str(run), "--stage", "TURN TO LIGHT", "--attempt", "1", "--only",
+                 "TURN TO LIGHT", "--json", str(out)]) == 0
+    assert "the champion of 'TURN TO LIGHT' (generation 0" in capsys.readouterr().out
     with sqlite3.connect(run / "run.db") as db:  # ... and before its first generation
         db.execute(f"delete from champions where {stage}")
     assert main(["assess", str(run), "--stage", "TURN TO LIGHT"]) == 2
@@ -233,6 +237,8 @@ def test_assess_with_the_sweep_reports_and_prints_it(tmp_path, capsys):
     (["assess", "SEEKER", "--workers", "0"], "workers"),
     (["assess", "RUN", "--stage", "FLY"], "no skill 'FLY'"),
     (["assess", "RUN", "--stage", "STRIKE"], "no skill 'STRIKE'"),
+    (["assess", "RUN", "--attempt", "1"], "give --stage too"),
+    (["assess", "RUN", "--stage", "TURN TO LIGHT", "--attempt", "3"], "no attempt 3"),
 ])
 def test_bad_assess_input_exits_2_and_writes_nothing(tiny_run, tmp_path, capsys, argv,
                                                      words):

@@ -85,6 +85,9 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
     p.add_argument("target", type=Path, help="a genome file or a finished syllabus run")
     p.add_argument("--stage", metavar="SKILL", help="with a syllabus run, finished or not: "
                    "the creature as it was once it learned SKILL (that stage's champion)")
+    p.add_argument("--attempt", type=int, metavar="N", help="with --stage: the champion of "
+                   "that stage's attempt N instead, whether or not it went on, "
+                   "encapsulated as the runner does")
     p.add_argument("--only", action="append", default=[], metavar="SKILL",
                    help="assess only this learned skill (repeatable)")
     p.add_argument("--scenarios", action="store_true",
@@ -357,12 +360,15 @@ def cmd_assess(args: argparse.Namespace) -> int:
     from esp.tasks.registry import load_plugins
 
     load_plugins(args.plugin)
+    if args.attempt is not None and args.stage is None:
+        raise InputError(str(args.target), "--attempt", "names an attempt of the --stage "
+                         "skill; give --stage too")
     if args.target.is_dir():
         from esp.method.collect import finished_plan, run_plan, stage_creature
 
         if args.stage is not None:
             plan = run_plan(args.target)
-            genome, what = stage_creature(args.target, args.stage)
+            genome, what = stage_creature(args.target, args.stage, args.attempt)
             print(f"{args.target}: {what}")
         else:
             plan = finished_plan(args.target)

@@ -25,6 +25,7 @@ from pathlib import Path
 from esp.errors import InputError, RunError
 from esp.genome.codec import genome_from_dict, save_genome
 from esp.method.assess import assess, table
+from esp.method.attempts import attempt_champion
 from esp.method.runner import (
     KIND,
     champion_request,
@@ -99,30 +100,41 @@ def run_plan(folder: Path):
         return plan_from_dict(store.settings(), str(folder / "run.db"))
 
 
-def stage_creature(folder: Path, skill: str):
+def stage_creature(folder: Path, skill: str, attempt: int | None = None):
     """(the creature as a syllabus run, finished or not, had it once it learned `skill`,
     what it is in words): that stage's encapsulated champion; the start creature if it
     came with the skill; while the stage still runs, the best of its latest attempt so
     far, encapsulated as the runner will (InputError naming the run when the stage has
-    not begun, saying which skills it has learned so far)."""
+    not begun, saying which skills it has learned so far). With `attempt`, that
+    attempt's champion (esp.method.attempts.attempt_champion: its fame pick, else the
+    loop's best, so far if it still runs), encapsulated the same way."""
     plan = run_plan(folder)
     specs = {k.name: k for k in plan.syllabus.skills}
     if skill not in specs:
         raise InputError(str(folder), "--stage", f"the run's syllabus has no skill {skill!r}; "
                          f"it has {', '.join(specs)}")
     given = known_skills(plan)
-    if skill in given:
+    if skill in given and attempt is None:
         return (genome_from_dict(dict(plan.start), f"{folder}: the start creature"),
                 "the run's start creature, which came with it")
     spec = specs[skill]
     with RunStore.open(folder, write=False) as store:
         rows = {s["name"]: s["id"] for s in store.stages()}
+        finished = {a: any(s["name"] == stage_name(skill, a) and s["finished"]
+                           for s in store.stages()) for a in range(1, spec.attempts + 1)}
 
         done = encapsulated_row(store, spec)
-        running = [(a, store.champion(rows[stage_name(skill, a)], "best"))
+        running = [(a, attempt_champion(store, rows[stage_name(skill, a)]))
                    for a in range(1, spec.attempts + 1) if stage_name(skill, a) in rows]
         running = [(a, c) for a, c in running if c is not None]
         learned = [n for n, s in specs.items() if n in given or encapsulated_row(store, s)]
+    asked = attempt is not None
+    if asked:
+        chosen = [(a, c) for a, c in running if a == attempt]
+        if not chosen:
+            raise InputError(str(folder), "--attempt", f"{skill!r} has no attempt {attempt} "
+                             f"with a champion; begun: {[a for a, _ in running] or 'none'}")
+        running, done = chosen, None
     if done is not None:
         return (genome_from_dict(done.genome, f"{folder}: {skill}'s champion"),
                 f"{skill}'s encapsulated champion")
@@ -134,7 +146,8 @@ def stage_creature(folder: Path, skill: str):
     settings = stage_settings(plan, index, attempt)
     genome = encapsulated_champion(row.genome, spec, plan.syllabus,
                                    champion_request(settings, generation))
-    return genome, (f"the best so far of {stage_name(skill, attempt)!r} (generation "
+    which = "the champion" if asked and finished[attempt] else "the best so far"
+    return genome, (f"{which} of {stage_name(skill, attempt)!r} (generation "
                     f"{generation}, fitness {row.fitness:.3f}), encapsulated here")
 
 
