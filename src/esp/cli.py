@@ -275,11 +275,12 @@ def cmd_show(args: argparse.Namespace) -> int:
 
 
 # A stage's champions as the store keeps them: the best of its last generation (validated
-# where the stage validates), the one a syllabus run went on with, and that one with its
-# skill encapsulated (scored with its sigma at 1), and where every attempt at a skill
-# missed its target, the best scored again on the attempts' common scenes
-# (esp.method.attempts), and there the share of trials it passed by the assessment's
-# criterion ("checked", a fitness between 0 and 1).
+# where the stage validates), with a hall of fame the best of its last generations'
+# bests ("fame", its share of trials passed), the one a syllabus run went on with, and
+# that one with its skill encapsulated (scored with its sigma at 1), and where every
+# attempt at a skill missed its target, the best scored again on the attempts' common
+# scenes (esp.method.attempts), and there the share of trials it passed by the
+# assessment's criterion ("checked", a fitness between 0 and 1).
 CHAMPION_KINDS = ("best", "fame", "picked", "encapsulated", "compared", "checked")
 
 

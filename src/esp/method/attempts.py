@@ -34,9 +34,9 @@ the loop's champion, then the later generation). Under scenario variation a
 generation's best met one draw, and the last generation can be a poor one: the bests
 of seed 7's last 25 ATTACK generations passed 5 to 31 of the 49-scene sweep, and their
 shares of the common set followed it (0.2 for the two at 5, 0.60 to 0.71 for those at
-27 to 31). The winner is kept as the attempt's
-"fame" champion (its figure is the share, or the mean for a task with no criterion) and
-stands for the attempt from then on.
+27 to 31). The winner is kept as the attempt's "fame" champion (its figure is the
+share, or the mean for a task with no criterion) and stands for the attempt from then
+on.
 """
 
 from __future__ import annotations
