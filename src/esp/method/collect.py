@@ -119,9 +119,10 @@ def stage_creature(folder: Path, skill: str, attempt: int | None = None):
                 "the run's start creature, which came with it")
     spec = specs[skill]
     with RunStore.open(folder, write=False) as store:
-        rows = {s["name"]: s["id"] for s in store.stages()}
-        finished = {a: any(s["name"] == stage_name(skill, a) and s["finished"]
-                           for s in store.stages()) for a in range(1, spec.attempts + 1)}
+        stages = store.stages()
+        rows = {s["name"]: s["id"] for s in stages}
+        done_names = {s["name"] for s in stages if s["finished"]}
+        finished = {a: stage_name(skill, a) in done_names for a in range(1, spec.attempts + 1)}
 
         done = encapsulated_row(store, spec)
         running = [(a, attempt_champion(store, rows[stage_name(skill, a)]))
