@@ -116,6 +116,34 @@ def test_a_stage_of_an_unfinished_run_is_assessed_with_the_figures_judged(tiny_r
     assert "has not begun; learned so far: FORWARD LOCOMOTION" in capsys.readouterr().err
 
 
+def test_a_generation_of_an_attempt_is_assessed_as_its_fittest_individual(tiny_run, tmp_path,
+                                                                         capsys):
+    from esp.method.assess import assess_skill
+    from esp.method.runner import (
+        champion_request,
+        encapsulated_champion,
+        plan_from_dict,
+        stage_settings,
+    )
+    from esp.store.db import RunStore
+
+    out = tmp_path / "generation.json"
+    assert main(["assess", str(tiny_run), "--stage", "TURN TO LIGHT", "--attempt", "1",
+                 "--generation", "0", "--only", "TURN TO LIGHT", "--json", str(out)]) == 0
+    assert "the fittest individual of 'TURN TO LIGHT' (generation 0" in capsys.readouterr().out
+    # the same creature built by hand: generation 0's fittest row, encapsulated
+    with RunStore.open(tiny_run, write=False) as store:
+        plan = plan_from_dict(store.settings(), str(tiny_run))
+        (sid,) = [s["id"] for s in store.stages() if s["name"] == "TURN TO LIGHT"]
+        fittest = max(store.individuals(sid, 0), key=lambda r: (r.fitness, -r.index))
+    skill = plan.syllabus.skills[1]
+    genome = encapsulated_champion(fittest.genome, skill, plan.syllabus,
+                                   champion_request(stage_settings(plan, 1, 1), 0))
+    (row,) = json.loads(out.read_text())["skills"]
+    assert row == json.loads(json.dumps(assess_skill(genome, "TURN TO LIGHT", skill.task,
+                                                     skill.params, 1)))
+
+
 def test_two_workers_give_the_report_one_gives(tiny_run, tmp_path):
     one, two = tmp_path / "one.json", tmp_path / "two.json"
     assert main(["assess", str(tiny_run), "--json", str(one)]) == 0
@@ -239,6 +267,9 @@ def test_assess_with_the_sweep_reports_and_prints_it(tmp_path, capsys):
     (["assess", "RUN", "--stage", "STRIKE"], "no skill 'STRIKE'"),
     (["assess", "RUN", "--attempt", "1"], "give --stage too"),
     (["assess", "RUN", "--stage", "TURN TO LIGHT", "--attempt", "3"], "no attempt 3"),
+    (["assess", "RUN", "--stage", "TURN TO LIGHT", "--generation", "0"], "give --attempt too"),
+    (["assess", "RUN", "--stage", "TURN TO LIGHT", "--attempt", "1", "--generation", "5"],
+     "no generation 5"),
 ])
 def test_bad_assess_input_exits_2_and_writes_nothing(tiny_run, tmp_path, capsys, argv,
                                                      words):

@@ -88,6 +88,9 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
     p.add_argument("--attempt", type=int, metavar="N", help="with --stage: the champion of "
                    "that stage's attempt N instead, whether or not it went on, "
                    "encapsulated as the runner does")
+    p.add_argument("--generation", type=int, metavar="G", help="with --attempt: that "
+                   "attempt's fittest individual of generation G instead, encapsulated the "
+                   "same way (which generations carry over to held-out scenes)")
     p.add_argument("--only", action="append", default=[], metavar="SKILL",
                    help="assess only this learned skill (repeatable)")
     p.add_argument("--scenarios", action="store_true",
@@ -363,12 +366,16 @@ def cmd_assess(args: argparse.Namespace) -> int:
     if args.attempt is not None and args.stage is None:
         raise InputError(str(args.target), "--attempt", "names an attempt of the --stage "
                          "skill; give --stage too")
+    if args.generation is not None and args.attempt is None:
+        raise InputError(str(args.target), "--generation", "names a generation of the "
+                         "--attempt attempt; give --attempt too")
     if args.target.is_dir():
         from esp.method.collect import finished_plan, run_plan, stage_creature
 
         if args.stage is not None:
             plan = run_plan(args.target)
-            genome, what = stage_creature(args.target, args.stage, args.attempt)
+            genome, what = stage_creature(args.target, args.stage, args.attempt,
+                                          args.generation)
             print(f"{args.target}: {what}")
         else:
             plan = finished_plan(args.target)

@@ -75,6 +75,13 @@ def attempt_champion(store: RunStore, stage_id: int) -> tuple[int, IndividualRow
     return store.champion(stage_id, "fame") or store.champion(stage_id, "best")
 
 
+def generation_best(store: RunStore, stage_id: int, generation: int) -> IndividualRow | None:
+    """The fittest individual of one generation of a stage (ties: the lower index);
+    None if the stage has not recorded that generation."""
+    rows = store.individuals(stage_id, generation)
+    return max(rows, key=lambda r: (r.fitness, -r.index)) if rows else None
+
+
 def fame_candidates(store: RunStore, stage_id: int, settings: EvolutionSettings,
                     generations: int) -> list[tuple[int, IndividualRow]]:
     """(generation, row): the loop's champion, then the best of each of the last
@@ -84,9 +91,8 @@ def fame_candidates(store: RunStore, stage_id: int, settings: EvolutionSettings,
     history = [h for h in store.generations(stage_id)
                if json.dumps(h.task_params, sort_keys=True) == final][-generations:]
     found = [store.champion(stage_id, "best")]
-    for h in reversed(history):
-        rows = store.individuals(stage_id, h.generation)
-        found.append((h.generation, max(rows, key=lambda r: (r.fitness, -r.index))))
+    found += [(h.generation, generation_best(store, stage_id, h.generation))
+              for h in reversed(history)]
     out, seen = [], set()
     for generation, row in found:
         key = json.dumps(row.genome, sort_keys=True)

@@ -25,7 +25,7 @@ from pathlib import Path
 from esp.errors import InputError, RunError
 from esp.genome.codec import genome_from_dict, save_genome
 from esp.method.assess import assess, table
-from esp.method.attempts import attempt_champion
+from esp.method.attempts import attempt_champion, generation_best
 from esp.method.runner import (
     KIND,
     champion_request,
@@ -100,14 +100,17 @@ def run_plan(folder: Path):
         return plan_from_dict(store.settings(), str(folder / "run.db"))
 
 
-def stage_creature(folder: Path, skill: str, attempt: int | None = None):
+def stage_creature(folder: Path, skill: str, attempt: int | None = None,
+                   generation: int | None = None):
     """(the creature as a syllabus run, finished or not, had it once it learned `skill`,
     what it is in words): that stage's encapsulated champion; the start creature if it
     came with the skill; while the stage still runs, the best of its latest attempt so
     far, encapsulated as the runner will (InputError naming the run when the stage has
     not begun, saying which skills it has learned so far). With `attempt`, that
     attempt's champion (esp.method.attempts.attempt_champion: its fame pick, else the
-    loop's best, so far if it still runs), encapsulated the same way."""
+    loop's best, so far if it still runs), encapsulated the same way; with `generation`
+    as well, that attempt's fittest individual of that generation instead (to see which
+    of a stage's generations carry over to held-out scenes)."""
     plan = run_plan(folder)
     specs = {k.name: k for k in plan.syllabus.skills}
     if skill not in specs:
@@ -128,8 +131,14 @@ def stage_creature(folder: Path, skill: str, attempt: int | None = None):
         running = [(a, attempt_champion(store, rows[stage_name(skill, a)]))
                    for a in range(1, spec.attempts + 1) if stage_name(skill, a) in rows]
         running = [(a, c) for a, c in running if c is not None]
+        if generation is not None and attempt is not None and stage_name(skill, attempt) in rows:
+            row = generation_best(store, rows[stage_name(skill, attempt)], generation)
+            if row is None:
+                raise InputError(str(folder), "--generation", f"{stage_name(skill, attempt)!r}"
+                                 f" has no generation {generation} recorded")
+            running = [(attempt, (generation, row))]
         learned = [n for n, s in specs.items() if n in given or encapsulated_row(store, s)]
-    asked = attempt is not None
+    asked, picked_generation = attempt is not None, generation is not None
     if asked:
         chosen = [(a, c) for a, c in running if a == attempt]
         if not chosen:
@@ -148,6 +157,7 @@ def stage_creature(folder: Path, skill: str, attempt: int | None = None):
     genome = encapsulated_champion(row.genome, spec, plan.syllabus,
                                    champion_request(settings, generation))
     which = "the champion" if asked and finished[attempt] else "the best so far"
+    which = "the fittest individual" if picked_generation else which
     return genome, (f"{which} of {stage_name(skill, attempt)!r} (generation "
                     f"{generation}, fitness {row.fitness:.3f}), encapsulated here")
 
