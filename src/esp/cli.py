@@ -248,7 +248,7 @@ def cmd_show(args: argparse.Namespace) -> int:
             summary.append((stage["name"], f"{len(history)}/{total}", state,
                             f"{max(h.best for h in history):7.3f}" if history else "-",
                             sum(h.wall_time for h in history) / 60.0,
-                            " ".join(f"{kind} {c[1].fitness:.3f}" for kind, c in champions)))
+                            " ".join(_champion_text(kind, c) for kind, c in champions)))
             plotted = history or plotted
             if args.brief:
                 continue
@@ -282,6 +282,13 @@ def cmd_show(args: argparse.Namespace) -> int:
 # scenes (esp.method.attempts), and there the share of trials it passed by the
 # assessment's criterion ("checked", a fitness between 0 and 1).
 CHAMPION_KINDS = ("best", "fame", "picked", "encapsulated", "compared", "checked")
+
+
+def _champion_text(kind: str, champion) -> str:
+    """One champion in a stage's summary line; a fame pick says which generation it is."""
+    generation, row = champion
+    where = f" (generation {generation})" if kind == "fame" else ""
+    return f"{kind} {row.fitness:.3f}{where}"
 
 
 def _setting_text(value) -> str:

@@ -317,7 +317,8 @@ def test_target_success_is_a_share_of_trials():
             syllabus_from_dict(doc, "x.toml")
 
 
-def test_hall_of_fame_takes_the_champion_from_the_last_generations_bests(tmp_path):
+def test_hall_of_fame_takes_the_champion_from_the_last_generations_bests(tmp_path,
+                                                                        capsys):
     import dataclasses
 
     from esp.method.assess import success_rate
@@ -352,6 +353,11 @@ def test_hall_of_fame_takes_the_champion_from_the_last_generations_bests(tmp_pat
     assert (fame[0], fame[1].genome) == (candidates[k][0], candidates[k][1].genome)
     assert fame[1].fitness == pytest.approx(figures[k][0], abs=1e-12)
     assert picked[1].genome == fame[1].genome  # the fame champion is the one that goes on
+    from esp.cli import main
+
+    capsys.readouterr()
+    assert main(["show", str(tmp_path / "fame"), "--brief"]) == 0
+    assert f"fame {fame[1].fitness:.3f} (generation {fame[0]})" in capsys.readouterr().out
     # Without the key the loop's champion goes on and no fame champion is kept.
     plain = RunPlan(syllabus=dataclasses.replace(syllabus, skills=(
         dataclasses.replace(skill, hall_of_fame=None),)), overrides=p.overrides)
