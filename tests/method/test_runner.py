@@ -303,6 +303,27 @@ def test_an_attempt_that_meets_its_fitness_but_fails_the_criterion_is_tried_agai
         assert store.champion(store.stages()[0]["id"], "checked") is None
 
 
+def test_a_champion_passing_every_common_trial_ends_the_stage_below_its_fitness_target():
+    from esp.method.attempts import passes_check
+
+    asked = []
+
+    def figures(share):
+        return lambda: asked.append(share) or (0.3, share)
+
+    # Attempts are ranked by the share first: at 1.0 none later could go on ahead.
+    assert passes_check(False, 0.8, figures(1.0))
+    assert not passes_check(False, 0.8, figures(20 / 21))
+    assert passes_check(True, 0.8, figures(0.8))
+    assert not passes_check(True, 0.8, figures(0.75))
+    assert not passes_check(False, 0.8, figures(None))  # a task without a criterion
+    assert passes_check(True, 0.8, figures(None))
+    # Without target_success only the fitness counts, and nothing is measured.
+    assert not passes_check(False, None, figures(1.0))
+    assert passes_check(True, None, figures(1.0))
+    assert len(asked) == 6
+
+
 def test_target_success_is_a_share_of_trials():
     from esp.errors import InputError
     from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict

@@ -17,7 +17,11 @@ attempt's "compared" champion, so a resumed run reads it rather than running it 
 
 A skill with `target_success` asks more of an attempt than its fitness target: its
 champion must also pass that share of the common set's trials by the assessment's own
-success criterion (esp.method.assess.CRITERIA), or the next attempt runs. A stage's
+success criterion (esp.method.assess.CRITERIA), or the next attempt runs; one that
+passes every such trial ends the stage even below its fitness target, since no later
+attempt could rank above it (seed 8's RIGHT TURN attempt 1 passed 21 of 21, validated
+0.457 against the target 0.7; its attempt 2 ran 32 minutes to pass 20 of 21, and
+attempt 1 went on, as it did in two of seed 7's STRIKE stages). A stage's
 fitness is a mean of graded scores, and a champion can earn its target by doing part
 of every scene well enough: seed 1's ATTACK met its 0.5 and struck within a body length
 in 17 of 27 held-out scenes. The share is kept as the attempt's "checked" champion.
@@ -149,16 +153,18 @@ def common_set_figures(store: RunStore, stage_id: int, settings: EvolutionSettin
     return mean, share
 
 
-def passes_check(result: EvolutionResult, target_success: float | None, figures) -> bool:
+def passes_check(reached_target: bool, target_success: float | None, figures) -> bool:
     """Whether an attempt reached its target: its fitness target, and with
     `target_success` that share of the common set's trials (`figures` gives
-    common_set_figures' pair on demand)."""
-    if not result.reached_target:
-        return False
+    common_set_figures' pair on demand). With `target_success`, a champion that passes
+    every trial of the common set ends the stage even below its fitness target: attempts
+    are ranked by that share first, so no later one could go on ahead of it."""
     if target_success is None:
-        return True
+        return reached_target
     share = figures()[1]
-    return share is None or share >= target_success
+    if share is None:
+        return reached_target
+    return share >= 1.0 or (reached_target and share >= target_success)
 
 
 def chosen_attempt(results: Sequence[tuple[int, EvolutionResult]], *, store: RunStore,
@@ -172,7 +178,7 @@ def chosen_attempt(results: Sequence[tuple[int, EvolutionResult]], *, store: Run
                                   target_success is not None)
 
     for a, r in results:
-        if passes_check(r, target_success, partial(figures, a)):
+        if passes_check(r.reached_target, target_success, partial(figures, a)):
             return a
     if len(results) == 1:
         return results[0][0]

@@ -301,7 +301,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                 fame_champion(store, stage_ids[a], settings, executor, evaluate_fn,
                               skill.hall_of_fame)
             if settings.target_fitness is None or passes_check(
-                    result, skill.target_success,
+                    result.reached_target, skill.target_success,
                     partial(common_set_figures, store, stage_ids[a], common, executor,
                             evaluate_fn, True)):
                 break
