@@ -4,9 +4,9 @@ Each syllabus skill is one stage: a full evolution (esp.evolve.loop.evolve) whos
 generation 0 is the previous stage's chosen creature plus mutants of it made under the
 stage's Permissions (the first stage starts from random creatures, or from a given
 one). A stage with a target fitness that it misses (or, with `target_success`, whose
-champion fails too many trials by the assessment's criterion, unless it passes them
-all) is tried again, as a fresh evolution with its own seed, up to `attempts` times; if
-every attempt misses, the best
+champion fails too many trials by the assessment's criterion) is tried again, as a fresh
+evolution with its own seed, up to `attempts` times, unless, with `target_success`, its
+champion passes every trial of the common set; if every attempt misses, the best
 attempt goes on, compared with the others on one common set of scenes
 (esp.method.attempts). Its
 champion (or, with pick "ask", the candidate a person picks with `esp pick`) is
