@@ -189,6 +189,8 @@ def test_the_strike_stage_starts_from_a_creature_whose_gait_peak_is_measured():
     # the hardest any of its five skills presses, on STRIKE's three floors
     assert peak == measure_gait_peak(walker, settings.params_at(0))
     assert peak > 1.0
+    # ... walked on for the same time whatever the stage's lead-in (GAIT_LEAD_IN)
+    assert measure_gait_peak(walker, {**settings.params_at(0), "lead_in": 6.0}) == peak
     assert _with_gait_peak(doc, settings) == doc  # measured once; a resumed run keeps it
     # The paper syllabus measures the gait a strike must stand out from: MOVE TO LIGHT's,
     # STRIKE's pandemonium rival, the approach ATTACK makes.

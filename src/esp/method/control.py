@@ -93,6 +93,11 @@ GAIT_SECONDS = 10.0  # long enough for a gait's hardest step, not just its first
 # degrees to its right among them), so at a level from 4 its approach steps counted as
 # blows there
 GAIT_DIRECTIONS = 16
+# The walk before the gait is measured on STRIKE's floors, whatever the stage's own
+# `lead_in`: the paper syllabus's 0.6 s. With a lead-in of 6 s seed 8's MOVE TO LIGHT
+# had reached its light before measurement began and pressed 3.18 body weights against
+# 3.52 after 0.6 s, so the level a blow must clear depended on the lead-in.
+GAIT_LEAD_IN = 0.6
 
 
 def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int = 0,
@@ -100,7 +105,8 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
                       scenes: Sequence[tuple[str, Mapping]] = ()) -> float | None:
     """The hardest the creature presses the floor with any of `skills` (default: all it
     has) held at 1 alone: body weights, averaged over 50 ms, the largest over the strike
-    task's floors for GAIT_SECONDS (`params` are STRIKE's) and over the scenarios of
+    task's floors for GAIT_SECONDS (`params` are STRIKE's, walked on for GAIT_LEAD_IN
+    where STRIKE has a lead-in) and over the scenarios of
     each (task, params) in `scenes` -- the tasks that will use the strike, whose light
     or target an approach may walk at harder than it walks in the dark (targets at
     GAIT_DIRECTIONS directions, where the task has `directions`), there only while the
@@ -108,8 +114,10 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
     creature with none of those skills or whose rollouts fail."""
     from esp.tasks.registry import body_weight
 
-    requests = [EvalRequest(task="strike", params={**dict(params or {}),
-                                                   "duration": GAIT_SECONDS}, seed=seed)]
+    floors = {**dict(params or {}), "duration": GAIT_SECONDS}
+    if floors.get("lead_in", 0.0) > 0:
+        floors["lead_in"] = GAIT_LEAD_IN
+    requests = [EvalRequest(task="strike", params=floors, seed=seed)]
     requests += [EvalRequest(task=task, params=_every_direction(task, p), seed=seed)
                  for task, p in scenes]
     peaks = []
