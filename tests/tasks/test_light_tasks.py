@@ -397,3 +397,49 @@ def test_a_lead_in_can_walk_to_a_disc_that_carries_its_light():
     assert np.array_equal(free.com[:frames], on_disc.com[:frames])
     held_out = heldout_scenarios("strike", parsed, 1)
     assert all(len(s.scene.targets) == 1 and not s.scene.lights for s in held_out)
+
+
+def test_a_lead_in_can_end_where_the_walk_arrives_at_its_light():
+    # lead_arrive: the strike takes over once MOVE TO LIGHT has brought the centre of
+    # mass within that many body lengths of the light, and is measured from there.
+    from esp.errors import InputError
+    from esp.method.control import drive_nodes
+    from esp.tasks.evaluate import prepare, run_scenario
+    from esp.tasks.registry import body_weight, get_task
+
+    creature = load_genome(Path(__file__).parents[2] / "zoo" / "seed4-fight" / "06-strike.json")
+    params = {"duration": 1.0, "settle": 0.5, "friction_spread": 0.4, "lead_in": 6.0, "blows": 1,
+              "lead_light": 0.8}
+    drive = drive_nodes(creature, {"STRIKE": 1.0})
+    runs = {}
+    for arrive in (0.0, 0.5):
+        _, _, scenarios, built, brain = prepare(
+            creature, EvalRequest(task="strike", params={**params, "lead_arrive": arrive}))
+        runs[arrive] = scenarios[0], run_scenario(built, brain, scenarios[0], drive=drive)
+    (walked, whole), (arriving, arrived) = runs[0.0], runs[0.5]
+    length = float(built.plan.body_length)
+    assert walked.settle_until is None and whole.arrived_step is None
+    assert arriving.settle_until.radius == pytest.approx(0.5 * length)
+    assert arrived.arrived_step is not None
+    start = arrived.arrived_step * arrived.timestep
+    assert params["settle"] < start < arriving.settle - 1.0  # well before the walk's end
+    light = np.asarray(arriving.scene.lights[0].position[:2])
+    gap = np.hypot(*(arrived.com[:, :2] - light).T)
+    before = arrived.times < start - 0.1
+    assert gap[before].min() > 0.5 * length  # not there a chunk earlier
+    assert np.hypot(*(arrived.settled_com[:2] - light)) <= 0.5 * length
+    # the same walk up to the arrival, then `duration` measured seconds from it
+    frames = int(np.searchsorted(arrived.times, start))
+    assert np.array_equal(whole.com[:frames], arrived.com[:frames])
+    assert arrived.times[-1] == pytest.approx(whole.times[-1] - arriving.settle + start)
+    strike = brain.row(next(k.sigma for k in creature.skills if k.name == "STRIKE"))
+    assert np.all(arrived.outputs[arrived.times > start + 1e-9, strike] == 1.0)
+    assert np.all(arrived.outputs[: frames - 1, strike] == 0.0)
+    # scored from the arrival on: the hardest press since then, not since `settle`
+    task, parsed = get_task("strike"), get_task("strike").parse_params(
+        {**params, "lead_arrive": 0.5})
+    _, detail = task.score(parsed, arriving, arrived, built)
+    pressed = arrived.floor_peak[arrived.times >= start - 1e-9].max() / body_weight(built)
+    assert detail["blows_body_weights"] == [pytest.approx(pressed)] and pressed > 0.5
+    with pytest.raises(InputError, match="lead_arrive"):
+        get_task("strike").parse_params({"lead_in": 1.0, "lead_arrive": 0.5})

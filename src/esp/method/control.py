@@ -106,7 +106,7 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
     """The hardest the creature presses the floor with any of `skills` (default: all it
     has) held at 1 alone: body weights, averaged over 50 ms, the largest over the strike
     task's floors for GAIT_SECONDS (`params` are STRIKE's, walked on for GAIT_LEAD_IN
-    where STRIKE has a lead-in) and over the scenarios of
+    where STRIKE has a lead-in, arrived or not) and over the scenarios of
     each (task, params) in `scenes` -- the tasks that will use the strike, whose light
     or target an approach may walk at harder than it walks in the dark (targets at
     GAIT_DIRECTIONS directions, where the task has `directions`), there only while the
@@ -116,7 +116,7 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
 
     floors = {**dict(params or {}), "duration": GAIT_SECONDS}
     if floors.get("lead_in", 0.0) > 0:
-        floors["lead_in"] = GAIT_LEAD_IN
+        floors["lead_in"], floors["lead_arrive"] = GAIT_LEAD_IN, 0.0
     requests = [EvalRequest(task="strike", params=floors, seed=seed)]
     requests += [EvalRequest(task=task, params=_every_direction(task, p), seed=seed)
                  for task, p in scenes]

@@ -154,6 +154,17 @@ class Facing:
     origin: tuple[float, float] = (0.0, 0.0)
 
 
+@dataclass(frozen=True)
+class Arrival:
+    """Settling ends early once the creature's centre of mass is within `radius` m
+    (horizontally) of light `light`'s ground point, checked every CHUNK_SECONDS; the
+    measured `duration` follows from there (STRIKE's walk to its light, ended where
+    ATTACK's approach would switch to striking)."""
+
+    light: int
+    radius: float
+
+
 @dataclass(frozen=True, kw_only=True)
 class RolloutConfig:
     """duration: measured time in s after settling; settle: s the brain and physics run
@@ -165,7 +176,8 @@ class RolloutConfig:
     measurement starts (Facing); None keeps it where it is. settle_drive: node id ->
     value held while settling in place of `drive` (None: `drive` throughout); a node
     it leaves out runs free while settling, and a node held only while settling runs
-    free once measured (each phase has its own immediate schedule)."""
+    free once measured (each phase has its own immediate schedule). settle_until: an
+    Arrival that may end settling before `settle` s."""
 
     duration: float
     settle: float = 0.5
@@ -175,6 +187,7 @@ class RolloutConfig:
     impact_force: float = 0.0
     facing: Facing | None = None
     settle_drive: Mapping[int, float] | None = None
+    settle_until: Arrival | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -213,6 +226,7 @@ class RolloutResult:
     impact_com: np.ndarray | None = None  # [3] centre of mass at that step
     target_positions: np.ndarray | None = None  # [T, 2] targets' (x, y) while measured
     scene_turn: float = 0.0  # rad the scene was turned by when measurement started (Facing)
+    arrived_step: int | None = None  # step an Arrival ended settling early, measured from it
 
     @property
     def destroyed(self) -> bool:
@@ -279,18 +293,26 @@ def rollout(
     brain = brain.holding(settling) if settling != overrides else measured_brain
     dt = float(m.opt.timestep)
     settle_steps = int(round(config.settle / dt))
-    total = settle_steps + int(round(config.duration / dt))
+    measured_steps = int(round(config.duration / dt))
+    total = settle_steps + measured_steps
     state = loop_py.LoopState(index, brain, [lt.strength for lt in lights], settling,
                               settle_steps, config.record_every, total, config.impact_force,
                               impact_window_steps(dt))
     paths = list(config.light_paths or ())
     run = loop_py.resolve_backend(backend)
-    chunk = max(1, int(round(CHUNK_SECONDS / dt))) if any(p for p in paths) else total
-    switched = config.facing is None and settling == overrides  # nothing to do at settle end
+    arrival = config.settle_until
+    chunked = any(p for p in paths) or arrival is not None
+    chunk = max(1, int(round(CHUNK_SECONDS / dt))) if chunked else total
+    # nothing to do at settle end
+    switched = config.facing is None and settling == overrides and arrival is None
     turn = 0.0
+    arrived = None
     n = 0
     while n < total and state.fail_code == 0 and state.destroyed_step < 0:
-        if not switched and n >= settle_steps:
+        if not switched and n < settle_steps and n > 0 and _arrived(arrival, index, d):
+            arrived = n  # measurement starts here, for the same duration
+            state.measure_from, total = n, n + measured_steps
+        if not switched and (n >= settle_steps or arrived is not None):
             if config.facing is not None:
                 paths, turn = _face(config.facing, index, m, d, paths)
             state.hold(overrides, measured_brain)
@@ -300,8 +322,18 @@ def rollout(
                 d.mocap_pos[mocap] = light_position(path, n * dt)
         k = min(chunk, (total if switched else settle_steps) - n)
         n += run(state, m, d, n, k)
-    return replace(_result(state, n, dt), scene_turn=turn, target_positions=np.array(
+    return replace(_result(state, n, dt), scene_turn=turn, arrived_step=arrived,
+                   target_positions=np.array(
         [d.mocap_pos[t][:2] for t in index.target_mocap], np.float64).reshape(-1, 2))
+
+
+def _arrived(arrival: Arrival | None, index: ModelIndex, d) -> bool:
+    """Whether the centre of mass is within the arrival radius of its light (Arrival)."""
+    if arrival is None:
+        return False
+    com = d.subtree_com[int(index.segment_bodies[0])]
+    light = d.xpos[int(index.light_bodies[arrival.light])]
+    return float(np.hypot(com[0] - light[0], com[1] - light[1])) <= arrival.radius
 
 
 def _phase_holds(brain, config: RolloutConfig) -> tuple[dict[int, float], dict[int, float]]:

@@ -114,6 +114,7 @@ def run_scenario(built, brain, scenario, *, record_every: int = 10, drive=None,
         impact_force=scenario.impact_ratio * weight,
         facing=scenario.facing,
         settle_drive=scenario.settle_drive,
+        settle_until=scenario.settle_until,
     )
     return rollout(built, brain, scenario.scene, config, backend=backend)
 

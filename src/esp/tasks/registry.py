@@ -17,7 +17,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from esp.errors import InputError
-from esp.sim.rollout import Facing
+from esp.sim.rollout import Arrival, Facing
 from esp.sim.world import Scene
 
 
@@ -36,6 +36,8 @@ class Scenario:
     settle_drive: brain node id -> value held while settling in place of what the
       caller drives, which runs free until measurement starts (STRIKE's lead-in: a walk
       with one skill, twins included, before the measured skill or the twin's hold).
+    settle_until: end settling early on arriving at a light (esp.sim.rollout.Arrival;
+      STRIKE's walk to its light): measurement starts there, for `duration`.
     """
 
     name: str
@@ -47,6 +49,7 @@ class Scenario:
     impact_ratio: float = 0.0
     facing: Facing | None = None
     settle_drive: Mapping[int, float] | None = None
+    settle_until: Arrival | None = None
 
 
 def training_frictions(spread: float, floors: int = 3) -> tuple[float, ...]:

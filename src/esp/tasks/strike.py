@@ -61,6 +61,13 @@ STRIKE may drive FORWARD LOCOMOTION, as it does in ATTACK). With `lead_disc` the
 is ATTACK's own disc, lying on the floor where the light was: a walk that reaches it
 ends against or on top of a real disc, as ATTACK's approaches do, and a blow on it
 counts (the disc is ground, esp.sim.rollout).
+
+With `lead_arrive` b the walk to the light ends as soon as it has arrived, the centre
+of mass within b body lengths of the light's ground point (esp.sim.rollout.Arrival),
+and the strike is measured from there: the state ATTACK's switch to STRIKE finds. A
+lead-in of fixed length ends anywhere along the approach or long after arrival, and
+seed 8's STRIKE, learnt that way, switched on just as MOVE TO LIGHT arrived landed a
+counted blow within a body length of the light after only 6 of 16 walks.
 """
 
 from __future__ import annotations
@@ -69,6 +76,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from esp.errors import InputError
+from esp.sim.rollout import Arrival
 from esp.sim.world import Light, Target
 from esp.tasks.fight import FightParams, impact_level
 from esp.tasks.light import locomotion_angle, locomotion_axis, polar, start_heading, turn_scene
@@ -106,7 +115,11 @@ class StrikeParams:
     lead_disc: 1 puts the lead-in's light on a vulnerable disc lying on the floor,
     ATTACK's own target, so a walk ends at a real disc the body bumps, climbs or
     strikes, as it does in ATTACK (a blow on it counts: the disc is ground); 0: a free
-    light."""
+    light.
+    lead_arrive: b > 0 ends the walk to the lead light once the centre of mass is within
+    b body lengths of the light's ground point (at the lead-in's end at the latest):
+    the strike takes over where ATTACK's approach arrives, and is measured from there
+    (see above; 0: the lead-in's length alone)."""
 
     duration: float = 3.0
     settle: float = 0.5
@@ -119,6 +132,7 @@ class StrikeParams:
     lead_in: float = 0.0
     lead_light: float = 0.0
     lead_disc: float = 0.0
+    lead_arrive: float = 0.0
 
 
 def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
@@ -138,6 +152,13 @@ class Strike(Task):
     name = "strike"
     Params = StrikeParams
     twins = ("slack", "statue")
+
+    def parse_params(self, values, source: str = "<task params>"):
+        params = super().parse_params(values, source)
+        if params.lead_arrive > 0 and (params.lead_in <= 0 or params.lead_light <= 0):
+            raise InputError(source, "lead_arrive", "needs a walk to a light to arrive "
+                             "from (lead_in and lead_light above 0)")
+        return params
 
     def scenarios(self, params: StrikeParams, rng: np.random.Generator):
         floors = flat_ground(params)
@@ -159,12 +180,19 @@ class Strike(Task):
         level = impact_level(FightParams(), genome)
         scenarios = [replace(s, impact_ratio=level) for s in scenarios]
         walk = lead_drive(genome, LIGHT_LEAD_SKILL if params.lead_light > 0 else LEAD_SKILL)
-        return [replace(s, settle_drive=walk) if s.info.get("lead_in") else s
+        scenarios = [replace(s, settle_drive=walk) if s.info.get("lead_in") else s
+                     for s in scenarios]
+        if walk is None or plan is None or params.lead_arrive <= 0:
+            return scenarios
+        arrival = Arrival(light=0, radius=params.lead_arrive * float(plan.body_length))
+        return [replace(s, settle_until=arrival) if s.info.get("lead_in") else s
                 for s in scenarios]
 
     def score(self, params: StrikeParams, scenario: Scenario, result, built, twins=None):
         weight = body_weight(built)
-        peaks = part_peaks(result, scenario.settle, max(1, int(params.blows))) / weight
+        start = (scenario.settle if result.arrived_step is None
+                 else result.arrived_step * result.timestep)
+        peaks = part_peaks(result, start, max(1, int(params.blows))) / weight
         passive = max((float(t.max_floor_force) / weight for t in (twins or {}).values()),
                       default=0.0)
         gait = float(scenario.info.get("gait_peak", 0.0))
