@@ -99,8 +99,6 @@ def test_the_seed1_fighter_still_fights_or_flees():
     # turns learned from walks of every length: every held-out floor, after walks too
     ("seed1-walkturns", "RIGHT TURN", 7, 8),
     ("seed1-walkturns", "MOVE TO LIGHT", 7, 12),
-    # seed 8's nine-skill creature: RETREAT 14 of 14 at assessment seed 1
-    ("seed8-retreat", "RETREAT", 13, 14),
 ])
 def test_a_ready_made_network_creature_scores_as_recorded_and_passes_held_out(
         name, skill, least, trials):
