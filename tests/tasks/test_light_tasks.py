@@ -441,5 +441,16 @@ def test_a_lead_in_can_end_where_the_walk_arrives_at_its_light():
     _, detail = task.score(parsed, arriving, arrived, built)
     pressed = arrived.floor_peak[arrived.times >= start - 1e-9].max() / body_weight(built)
     assert detail["blows_body_weights"] == [pytest.approx(pressed)] and pressed > 0.5
+    # blow_at_light: the blow's reach is measured from the light, not from the takeover
+    aimed = task.parse_params({**params, "lead_arrive": 0.5, "blow_tolerance": 1.0,
+                               "blow_at_light": 1.0})
+    fitness, at_light = task.score(aimed, arriving, arrived, built)
+    landed = arrived.impact_com if arrived.impact_step is not None else arrived.com[-1]
+    assert at_light["blow_reach_body_lengths"] == pytest.approx(
+        np.hypot(*(np.asarray(landed[:2]) - light)) / length)
+    assert at_light["blow_reach_body_lengths"] != pytest.approx(
+        detail["blow_reach_body_lengths"])
+    with pytest.raises(InputError, match="blow_at_light"):
+        task.parse_params({**params, "blow_at_light": 1.0})
     with pytest.raises(InputError, match="lead_arrive"):
         get_task("strike").parse_params({"lead_in": 1.0, "lead_arrive": 0.5})

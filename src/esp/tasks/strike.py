@@ -108,6 +108,10 @@ class StrikeParams:
     blow does): ATTACK's impact is scored where it lands, so a blow that comes late or
     carries the body off lands far from where the switch to STRIKE was; what the body
     does after the blow is free (0: not asked).
+    blow_at_light: 1 measures that reach from the lead-in's light (its ground point)
+    instead, and with no counted blow from where the body ends: with `lead_arrive` the
+    strike takes over short of the light and is paid for landing its blow on it, as
+    ATTACK pays a perfect switch (needs lead_light and blow_tolerance).
     lead_in: s > 0 walks with LEAD_SKILL before the measured skill takes over, longer
     on each floor (see above; 0: the strike starts from standing).
     lead_light: m > 0 walks with LIGHT_LEAD_SKILL instead, towards a light that far
@@ -133,6 +137,7 @@ class StrikeParams:
     lead_light: float = 0.0
     lead_disc: float = 0.0
     lead_arrive: float = 0.0
+    blow_at_light: float = 0.0
 
 
 def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
@@ -158,6 +163,10 @@ class Strike(Task):
         if params.lead_arrive > 0 and (params.lead_in <= 0 or params.lead_light <= 0):
             raise InputError(source, "lead_arrive", "needs a walk to a light to arrive "
                              "from (lead_in and lead_light above 0)")
+        if params.blow_at_light > 0 and (params.lead_light <= 0 or params.blow_tolerance <= 0):
+            raise InputError(source, "blow_at_light", "needs a light to land the blow on "
+                             "and a tolerance to score it by (lead_light and "
+                             "blow_tolerance above 0)")
         return params
 
     def scenarios(self, params: StrikeParams, rng: np.random.Generator):
@@ -201,7 +210,8 @@ class Strike(Task):
         drift = horizontal_travel(result)[0] / max(float(built.plan.body_length), 1e-6)
         if params.drift_tolerance > 0:
             fitness *= keep_factor(drift, params.drift_tolerance)
-        reach = blow_reach(result, float(built.plan.body_length), drift)
+        aim = lead_point(scenario) if params.blow_at_light > 0 else None
+        reach = blow_reach(result, float(built.plan.body_length), drift, aim)
         if params.blow_tolerance > 0:
             fitness *= keep_factor(reach, params.blow_tolerance)
         return fitness, {"peak_body_weights": float(result.max_floor_force) / weight,
@@ -211,13 +221,24 @@ class Strike(Task):
                          "passive_body_weights": passive, "gait_body_weights": gait}
 
 
-def blow_reach(result, length: float, drift: float) -> float:
+def blow_reach(result, length: float, drift: float, aim=None) -> float:
     """Body lengths from where measurement started to where the first counted blow
-    landed (the rollout's impact); `drift` when there was none."""
-    if result.impact_step is None or result.impact_com is None:
+    landed (the rollout's impact); `drift` when there was none. With `aim` (x, y),
+    from there instead, to where the body ends without a blow."""
+    blown = result.impact_step is not None and result.impact_com is not None
+    if not blown and (aim is None or not len(result.com)):
         return drift
-    delta = np.asarray(result.impact_com[:2]) - np.asarray(result.settled_com[:2])
+    landed = result.impact_com if blown else result.com[-1]
+    start = result.settled_com if aim is None else aim
+    delta = np.asarray(landed[:2]) - np.asarray(start[:2])
     return float(np.hypot(*delta)) / max(length, 1e-6)
+
+
+def lead_point(scenario: Scenario) -> tuple[float, float]:
+    """The ground point of the lead-in's light (on its disc with lead_disc)."""
+    if scenario.scene.lights:
+        return tuple(scenario.scene.lights[0].position[:2])
+    return tuple(scenario.scene.targets[0].position[:2])
 
 
 def with_lead_light(scenario: Scenario, params: StrikeParams, angle: float) -> Scenario:
