@@ -67,7 +67,9 @@ of mass within b body lengths of the light's ground point (esp.sim.rollout.Arriv
 and the strike is measured from there: the state ATTACK's switch to STRIKE finds. A
 lead-in of fixed length ends anywhere along the approach or long after arrival, and
 seed 8's STRIKE, learnt that way, switched on just as MOVE TO LIGHT arrived landed a
-counted blow within a body length of the light after only 6 of 16 walks.
+counted blow within a body length of the light after only 6 of 16 walks; learnt from
+the arrival instead (`lead_arrive = 0.5`) its blows from a standstill mostly stayed
+under ATTACK's level, 2 of 16 (docs/results.md), so the paper syllabus does not use it.
 """
 
 from __future__ import annotations
