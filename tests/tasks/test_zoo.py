@@ -99,8 +99,10 @@ def test_the_seed1_fighter_still_fights_or_flees():
     # turns learned from walks of every length: every held-out floor, after walks too
     ("seed1-walkturns", "RIGHT TURN", 7, 8),
     ("seed1-walkturns", "MOVE TO LIGHT", 7, 12),
-    # seed 8's ATTACK after a STRIKE with a 2-s window: 8 of 9 at assessment seed 1
-    ("seed8-attack", "ATTACK", 7, 9),
+    # seed 8's nine skills, ATTACK after a STRIKE with a 2-s window: 8 of 9 at
+    # assessment seed 1, RETREAT 14 of 14
+    ("seed8-retreat", "ATTACK", 7, 9),
+    ("seed8-retreat", "RETREAT", 13, 14),
 ])
 def test_a_ready_made_network_creature_scores_as_recorded_and_passes_held_out(
         name, skill, least, trials):
