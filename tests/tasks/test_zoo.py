@@ -123,7 +123,7 @@ COLLECTED = sorted(p.parent for p in ZOO.glob("*/assess.json"))
 
 def judged(result: dict) -> tuple:
     """A held-out result as the criterion judged it (its figures aside)."""
-    return result["scenario"], result["score"], result["success"]
+    return result["scenario"], result["success"]
 
 
 @pytest.mark.parametrize("folder", COLLECTED, ids=lambda p: p.name)
@@ -151,3 +151,6 @@ def test_a_collected_run_still_scores_and_assesses_as_recorded(folder):
     if EXACT:
         assert [judged(r) for r in again["results"]] == \
             [judged(r) for r in last["assessment"]["results"]]
+        # Scores agree to rounding: another CPU may differ in the last bits.
+        assert all(same_figure(r["score"], was["score"])
+                   for r, was in zip(again["results"], last["assessment"]["results"]))
