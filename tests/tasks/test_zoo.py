@@ -154,4 +154,4 @@ def test_a_collected_run_still_scores_and_assesses_as_recorded(folder):
         # Scores agree to rounding: another CPU may differ in the last bits.
         assert all(same_figure(r["score"], was["score"])
                    for r, was in zip(again["results"], last["assessment"]["results"],
-                                         strict=True))
+                                     strict=True))
