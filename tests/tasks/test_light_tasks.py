@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from esp.body.express import express
+from esp.errors import InputError
 from esp.genome.codec import load_genome
 from esp.method.control import evaluate_driven
 from esp.tasks.evaluate import EvalRequest, evaluate_genome
@@ -27,6 +28,7 @@ from esp.tasks.light import (
     move_fitness,
     start_heading,
 )
+from esp.tasks.registry import get_task
 from esp.tasks.strike import StrikeParams, strike_fitness
 from esp.tasks.turning import keep_factor
 
@@ -194,6 +196,28 @@ def test_blow_tolerance_pays_a_blow_where_the_strike_began():
         free["blow_reach_body_lengths"], 0.5))
     none = run(creatures.paddler(), 0.5)
     assert none["blow_reach_body_lengths"] == none["drift_body_lengths"]
+
+
+def test_prompt_tolerance_pays_a_blow_by_how_soon_it_comes():
+    striker = load_genome(Path(__file__).parents[2] / "zoo" / "seed4-fight" / "06-strike.json")
+
+    def run(tolerance):
+        request = EvalRequest(task="strike", params={"duration": 3.0, "blows": 1,
+                                                     "prompt_tolerance": tolerance})
+        ev = evaluate_driven(striker, request, {"STRIKE": 1.0})
+        assert ev.failure is None, ev.failure
+        return ev.details["scenarios"][0]
+
+    free, prompt, patient = run(0.0), run(0.3), run(1e6)
+    assert free["prompt_delay_s"] is None and patient["score"] == pytest.approx(
+        free["score"])
+    # the hardest blow, paid for its delay, is one of the moments the best is taken over
+    hardest_delay = patient["prompt_delay_s"]
+    assert 0.0 < hardest_delay < 3.0
+    assert free["score"] * keep_factor(hardest_delay, 0.3) <= prompt["score"] + 1e-12
+    assert prompt["score"] < free["score"]
+    with pytest.raises(InputError, match="prompt_tolerance"):  # three blows: which one?
+        get_task("strike").parse_params({"prompt_tolerance": 1.0})
 
 
 def test_move_to_light_includes_a_light_that_moves_and_stops():
@@ -402,10 +426,9 @@ def test_a_lead_in_can_walk_to_a_disc_that_carries_its_light():
 def test_a_lead_in_can_end_where_the_walk_arrives_at_its_light():
     # lead_arrive: the strike takes over once MOVE TO LIGHT has brought the centre of
     # mass within that many body lengths of the light, and is measured from there.
-    from esp.errors import InputError
     from esp.method.control import drive_nodes
     from esp.tasks.evaluate import prepare, run_scenario
-    from esp.tasks.registry import body_weight, get_task
+    from esp.tasks.registry import body_weight
 
     creature = load_genome(Path(__file__).parents[2] / "zoo" / "seed4-fight" / "06-strike.json")
     params = {"duration": 1.0, "settle": 0.5, "friction_spread": 0.4, "lead_in": 6.0, "blows": 1,

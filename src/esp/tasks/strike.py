@@ -110,6 +110,13 @@ class StrikeParams:
     blow does): ATTACK's impact is scored where it lands, so a blow that comes late or
     carries the body off lands far from where the switch to STRIKE was; what the body
     does after the blow is free (0: not asked).
+    prompt_tolerance: t > 0 (with blows = 1) scores each moment's blow by how soon it
+    comes: strike_fitness of the averaged floor force at that moment times
+    1 / (1 + (delay / t)^2), delay the seconds since measurement started, and the
+    strike's score is the best moment's. ATTACK's switch to STRIKE fires near the disc
+    and the body goes on moving until the blow, so a blow that comes late lands far
+    (seed 8: blows 0.7 to 3.45 s after the switch, its misses the latest); a blow t s
+    late earns half its strength (0: the hardest blow whenever it comes).
     blow_at_light: 1 measures that reach from the lead-in's light (its ground point)
     instead, and with no counted blow from where the body ends: with `lead_arrive` the
     strike takes over short of the light and is paid for landing its blow on it, as
@@ -140,6 +147,7 @@ class StrikeParams:
     lead_disc: float = 0.0
     lead_arrive: float = 0.0
     blow_at_light: float = 0.0
+    prompt_tolerance: float = 0.0
 
 
 def strike_fitness(peak: float, passive: float, full_strike: float, gait: float = 0.0
@@ -169,6 +177,9 @@ class Strike(Task):
             raise InputError(source, "blow_at_light", "needs a light to land the blow on "
                              "and a tolerance to score it by (lead_light and "
                              "blow_tolerance above 0)")
+        if params.prompt_tolerance > 0 and params.blows != 1:
+            raise InputError(source, "prompt_tolerance", "times a single blow: needs "
+                             "blows = 1")
         return params
 
     def scenarios(self, params: StrikeParams, rng: np.random.Generator):
@@ -209,6 +220,11 @@ class Strike(Task):
         gait = float(scenario.info.get("gait_peak", 0.0))
         strike = float(peaks.min())
         fitness = strike_fitness(strike, passive, params.full_strike, gait)
+        delay = None
+        if params.prompt_tolerance > 0:
+            fitness, delay = prompt_strike(result, start, weight, params.prompt_tolerance,
+                                           lambda peak: strike_fitness(
+                                               peak, passive, params.full_strike, gait))
         drift = horizontal_travel(result)[0] / max(float(built.plan.body_length), 1e-6)
         if params.drift_tolerance > 0:
             fitness *= keep_factor(drift, params.drift_tolerance)
@@ -220,7 +236,25 @@ class Strike(Task):
                          "drift_body_lengths": drift, "blow_reach_body_lengths": reach,
                          "weakest_blow_body_weights": strike,
                          "blows_body_weights": [float(p) for p in peaks],
-                         "passive_body_weights": passive, "gait_body_weights": gait}
+                         "passive_body_weights": passive, "gait_body_weights": gait,
+                         "prompt_delay_s": delay}
+
+
+def prompt_strike(result, start: float, weight: float, tolerance: float, score
+                  ) -> tuple[float, float | None]:
+    """The best over measured frames of score(averaged floor force / weight) times
+    keep_factor(seconds since `start`, tolerance), and that frame's delay (None if no
+    frame was measured)."""
+    times = np.asarray(result.times)
+    inside = times >= start - 1e-9
+    if not inside.any():
+        return 0.0, None
+    delays = times[inside] - start
+    forces = np.asarray(result.floor_peak)[inside] / weight
+    paid = [score(float(f)) * keep_factor(float(d), tolerance)
+            for f, d in zip(forces, delays, strict=True)]
+    best = int(np.argmax(paid))
+    return float(paid[best]), float(delays[best])
 
 
 def blow_reach(result, length: float, drift: float, aim=None) -> float:
