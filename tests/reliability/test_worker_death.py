@@ -37,7 +37,7 @@ def test_an_item_that_always_kills_its_worker_comes_back_lost_and_the_rest_finis
         again = pool.map(square_or_die, [5, 6])
     assert out[:3] == [0, 1, 4] and out[4:] == [16, 25, 36, 49]
     assert isinstance(out[3], Lost) and out[3].reason.startswith("worker process died")
-    # Some machines turn the segfault into an exit status (a crash handler in the worker).
+    # A segfaulting worker reported "exited with status 255" on one CI machine, no signal.
     assert "SIGSEGV" in out[3].reason or "exited with status" in out[3].reason
     assert again == [25, 36]
 
