@@ -406,3 +406,39 @@ def test_hall_of_fame_is_a_number_of_generations():
         doc["skill"][0]["hall_of_fame"] = bad
         with pytest.raises(InputError, match=r"x\.toml.*hall_of_fame.*generations"):
             syllabus_from_dict(doc, "x.toml")
+
+
+def test_restart_on_takeover_is_a_syllabus_flag_kept_with_the_learned_skill():
+    import dataclasses
+
+    import method_creatures as mc
+
+    from esp.errors import InputError
+    from esp.genome.codec import genome_from_dict, genome_to_dict
+    from esp.method.runner import PandemoniumEvaluate, encapsulated_champion, stage_evaluate
+    from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
+    from esp.tasks.evaluate import EvalRequest
+
+    syllabus = _forward_only(None)
+    skill = dataclasses.replace(syllabus.skills[0], restart_on_takeover=True)
+    doc = syllabus_to_dict(dataclasses.replace(syllabus, skills=(skill,)))
+    assert syllabus_from_dict(doc, "x.toml").skills[0].restart_on_takeover is True
+    assert "restart_on_takeover" not in syllabus_to_dict(syllabus)["skill"][0]
+    doc["skill"][0]["restart_on_takeover"] = "yes"
+    with pytest.raises(InputError, match=r"x\.toml.*restart_on_takeover.*true or false"):
+        syllabus_from_dict(doc, "x.toml")
+    # learned encapsulated, so the restart is in force while the skill evolves
+    evaluate_fn = stage_evaluate(skill, syllabus, ())
+    assert isinstance(evaluate_fn, PandemoniumEvaluate) and evaluate_fn.restart_on_takeover
+    assert not isinstance(stage_evaluate(syllabus.skills[0], syllabus, ()), PandemoniumEvaluate)
+    # recorded with the skill, through the genome file and back; left out when off
+    request = EvalRequest(task="forward", params={"duration": 1.0}, seed=0)
+    doc_in = genome_to_dict(mc.evolved())
+    on = encapsulated_champion(doc_in, skill, syllabus, request)
+    off = encapsulated_champion(doc_in, syllabus.skills[0], syllabus, request)
+    assert genome_from_dict(genome_to_dict(on)).skills[-1].restart_on_takeover is True
+    assert "restart_on_takeover" not in genome_to_dict(off)["skills"][-1]
+    bad = genome_to_dict(on)
+    bad["skills"][-1]["restart_on_takeover"] = 1
+    with pytest.raises(InputError, match=r"skills\[0\]\.restart_on_takeover"):
+        genome_from_dict(bad, "g.json")

@@ -63,6 +63,12 @@ class BrainSpec:
       nodes and sigma node), NO_SKILL for the rest (muscle sigma nodes, a stage's new
       nodes): where immediate nodes form a cycle, the schedule breaks it at the read of
       the highest rank (immediate_schedule).
+    clock_sigma: int32 [n] per node the row of the sigma node of the skill it belongs to
+      when that skill restarts on takeover (Skill.restart_on_takeover), else -1. Such a
+      node's brain time counts from the step after the sigma node's output turns above
+      0 from 0 (a sigma node on from the first step never restarts), and a delay or
+      derivative node starts again empty there, as at step 0.
+    restart_sigmas: int32 [r] the distinct rows clock_sigma names, ascending.
     """
 
     node_ids: np.ndarray
@@ -83,6 +89,8 @@ class BrainSpec:
     n_muscles: int
     n_receptors: int
     skill_rank: np.ndarray | None = None
+    clock_sigma: np.ndarray | None = None
+    restart_sigmas: np.ndarray | None = None
 
     @property
     def n_nodes(self) -> int:
@@ -164,6 +172,12 @@ def compile_brain(
         for node_id in (*skill.nodes, skill.sigma):
             if node_id in row_of:
                 rank[row_of[node_id]] = k
+    clock_sigma = np.full(n, -1, np.int32)
+    for skill in genome.skills:
+        if skill.restart_on_takeover and skill.sigma in row_of:
+            for node_id in skill.nodes:
+                if node_id in row_of:
+                    clock_sigma[row_of[node_id]] = row_of[skill.sigma]
     sigma_of = {s.name: row_of.get(s.sigma, -1) for s in genome.skills}
     group_start = np.zeros(len(genome.pandemonium) + 1, np.int32)
     members: list[int] = []
@@ -189,6 +203,8 @@ def compile_brain(
         n_muscles=len(muscle_refs),
         n_receptors=len(receptor_refs),
         skill_rank=_frozen(rank),
+        clock_sigma=_frozen(clock_sigma),
+        restart_sigmas=_frozen(np.unique(clock_sigma[clock_sigma >= 0]).astype(np.int32)),
     )
 
 

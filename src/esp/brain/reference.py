@@ -47,6 +47,10 @@ class ReferenceBrain:
             [int(r) for r in spec.group_member[spec.group_start[g] : spec.group_start[g + 1]]]
             for g in range(spec.n_groups)
         ]
+        clock = spec.clock_sigma if spec.clock_sigma is not None else ()
+        self._restarts = {int(r): [i for i, c in enumerate(clock) if int(c) == int(r)]
+                          for r in (spec.restart_sigmas if spec.restart_sigmas is not None
+                                    else ())}
         self.reset()
 
     def reset(self) -> None:
@@ -54,6 +58,10 @@ class ReferenceBrain:
         self.outputs: list[float] = [0.0] * n
         self.states = [NodeState() for _ in range(n)]
         self.winners: list[int] = [-1] * self.spec.n_groups
+        self.clock_origin: list[int] = [0] * n
+        # a restarting sigma node counts as on before the first step: one driven from
+        # the start keeps the rollout's clock
+        self.sigma_on: dict[int, bool] = dict.fromkeys(self._restarts, True)
 
     def step(
         self,
@@ -69,6 +77,7 @@ class ReferenceBrain:
         """
         spec = self.spec
         t = step_index * self.timestep
+        origin = self.clock_origin
         prev = self.outputs
         new = [0.0] * spec.n_nodes
         for i, ntype in enumerate(self._types):
@@ -80,7 +89,8 @@ class ReferenceBrain:
                 new[i] = float(src[b]) if b >= 0 else 0.0
                 continue
             x = tuple(prev[r] if r >= 0 else 0.0 for r in self._inputs[i])
-            new[i] = ntype.evaluate(x, self._params[i], self.states[i], t, self.timestep)
+            new[i] = ntype.evaluate(x, self._params[i], self.states[i],
+                                    (step_index - origin[i]) * self.timestep, self.timestep)
         overrides = overrides or {}
         for row, value in overrides.items():
             if not self._types[row].immediate:
@@ -98,8 +108,19 @@ class ReferenceBrain:
         m = len(spec.immediate_rows)
         for g in groups[after[m]:after[m + 1]]:
             self._settle(int(g), new)
+        self._restart(step_index, new)
         self.outputs = new
         return new
+
+    def _restart(self, step_index: int, new: list[float]) -> None:
+        """Takeover restarts (step 4 of the module docstring)."""
+        for row, rows in self._restarts.items():
+            on = new[row] > 0.0
+            if on and not self.sigma_on[row]:
+                for i in rows:
+                    self.clock_origin[i] = step_index + 1
+                    self.states[i] = NodeState()
+            self.sigma_on[row] = on
 
     def _settle(self, g: int, new: list[float]) -> None:
         """Pandemonium in group g: the most active member alone keeps its output."""

@@ -43,6 +43,13 @@ def _vec(v) -> list[float]:
     return [float(x) for x in v]
 
 
+def _skill_dict(k: Skill) -> dict:
+    out = {"name": k.name, "sigma": k.sigma, "nodes": list(k.nodes)}
+    if k.restart_on_takeover:  # left out when off, so older files read and write alike
+        out["restart_on_takeover"] = True
+    return out
+
+
 def genome_to_dict(g: Genome) -> dict:
     """A JSON-ready dict holding every field of the genome (defaults written out, except
     gait_peak, absent until measured)."""
@@ -81,7 +88,7 @@ def genome_to_dict(g: Genome) -> dict:
              "locked": n.locked}
             for n in g.brain
         ],
-        "skills": [{"name": k.name, "sigma": k.sigma, "nodes": list(k.nodes)} for k in g.skills],
+        "skills": [_skill_dict(k) for k in g.skills],
         "pandemonium": [list(group) for group in g.pandemonium],
         "locomotion_direction": None if g.locomotion_direction is None
         else _vec(g.locomotion_direction),
@@ -360,7 +367,7 @@ def _read_skills(r: _Reader, top: dict, nodes: dict[int, BrainNode]):
     skills, names = [], set()
     for i, raw in enumerate(r.array(top.get("skills", []), "skills")):
         p = f"skills[{i}]"
-        o = r.obj(raw, p, {"name", "sigma", "nodes"}, set())
+        o = r.obj(raw, p, {"name", "sigma", "nodes"}, {"restart_on_takeover"})
         name = r.string(o["name"], f"{p}.name")
         if name in names:
             r.fail(f"{p}.name", f"duplicate skill name {name!r}")
@@ -374,7 +381,11 @@ def _read_skills(r: _Reader, top: dict, nodes: dict[int, BrainNode]):
             if nid not in nodes:
                 r.fail(f"{p}.nodes[{k}]", f"no brain node has id {nid}")
             owned.append(nid)
-        skills.append(Skill(name=name, sigma=sigma, nodes=tuple(owned)))
+        restart = o.get("restart_on_takeover", False)
+        if not isinstance(restart, bool):
+            r.fail(f"{p}.restart_on_takeover", f"expected true or false, got {restart!r}")
+        skills.append(Skill(name=name, sigma=sigma, nodes=tuple(owned),
+                            restart_on_takeover=restart))
     groups = []
     for i, raw in enumerate(r.array(top.get("pandemonium", []), "pandemonium")):
         group = []

@@ -130,11 +130,17 @@ class BrainNode:
 
 @dataclass(frozen=True, kw_only=True)
 class Skill:
-    """An encapsulated skill (paper section 3.2): its sigma node and the nodes it owns."""
+    """An encapsulated skill (paper section 3.2): its sigma node and the nodes it owns.
+
+    restart_on_takeover: when the sigma node turns on after being 0, the skill's
+    oscillators start their cycle again and its delays and derivatives forget, as at
+    the start of a rollout (esp.brain.compile.BrainSpec.clock_sigma), so the skill acts
+    the same whenever it takes over; False: they run on the rollout's clock."""
 
     name: str
     sigma: int
     nodes: tuple[int, ...]
+    restart_on_takeover: bool = False
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -70,8 +70,9 @@ def muscle_sigma_ids(genome: Genome) -> set[int]:
 
 
 def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
-                lock_body: bool = True) -> Genome:
-    """The genome with the skill just learned encapsulated as `name` (module docstring)."""
+                lock_body: bool = True, restart_on_takeover: bool = False) -> Genome:
+    """The genome with the skill just learned encapsulated as `name` (module docstring);
+    `restart_on_takeover` is recorded with the skill (esp.genome.types.Skill)."""
     if any(k.name == name for k in genome.skills):
         raise InputError("<genome>", "skills", f"a skill named {name!r} is already learned")
     owned = skill_node_ids(genome)
@@ -121,7 +122,8 @@ def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
     out.append(sigma)
 
     skills = genome.skills + (Skill(name=name, sigma=sigma.id,
-                                    nodes=tuple(owned) + tuple(g.id for g in gates)),)
+                                    nodes=tuple(owned) + tuple(g.id for g in gates),
+                                    restart_on_takeover=restart_on_takeover),)
     learned = {k.name for k in skills}
     pandemonium = tuple(tuple(x for x in g if x in learned) for g in groups)
     pandemonium = tuple(g for g in pandemonium if len(g) >= 2)

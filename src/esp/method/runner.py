@@ -204,6 +204,7 @@ class PandemoniumEvaluate:
     skill: str
     groups: tuple[tuple[str, ...], ...]
     plugins: tuple[str, ...] = ()
+    restart_on_takeover: bool = False
 
     def __call__(self, genome_json: dict, request: EvalRequest):
         from esp.errors import EspError
@@ -215,7 +216,8 @@ class PandemoniumEvaluate:
             genome = genome_from_dict(genome_json)
         except EspError as err:
             return Evaluation(0.0, f"invalid genome: {err}", {})
-        enc = encapsulate(genome, self.skill, self.groups)
+        enc = encapsulate(genome, self.skill, self.groups,
+                          restart_on_takeover=self.restart_on_takeover)
         return evaluate_genome(enc, request, drive=drive_nodes(enc, {self.skill: 1.0}))
 
 
@@ -238,10 +240,12 @@ def _stage_seeds(seed_doc: dict | None, skill: SkillSpec,
 
 
 def stage_evaluate(skill: SkillSpec, syllabus: Syllabus, plugins: tuple[str, ...]):
-    """The evaluation function a stage's evolution uses (see PandemoniumEvaluate)."""
+    """The evaluation function a stage's evolution uses (see PandemoniumEvaluate; a skill
+    that restarts on takeover is also learned encapsulated, so its restart is in force)."""
     groups = tuple(tuple(g) for g in syllabus.pandemonium)
-    if any(skill.name in g for g in groups):
-        return PandemoniumEvaluate(skill.name, groups, tuple(plugins))
+    if skill.restart_on_takeover or any(skill.name in g for g in groups):
+        return PandemoniumEvaluate(skill.name, groups, tuple(plugins),
+                                   skill.restart_on_takeover)
     return PluginEvaluate(tuple(plugins)) if plugins else evaluate
 
 
@@ -347,7 +351,8 @@ def encapsulated_champion(doc: Mapping[str, Any], skill: SkillSpec, syllabus: Sy
     """A stage champion's genome document with its skill encapsulated (pandemonium groups
     as the syllabus says); a FORWARD LOCOMOTION champion also gets the locomotion
     direction it walks in, which the light tasks aim by."""
-    enc = encapsulate(genome_from_dict(dict(doc), "<run>"), skill.name, syllabus.pandemonium)
+    enc = encapsulate(genome_from_dict(dict(doc), "<run>"), skill.name, syllabus.pandemonium,
+                      restart_on_takeover=skill.restart_on_takeover)
     if skill.task == "forward" and enc.locomotion_direction is None:
         frame = measure_locomotion_direction(enc, skill.name, request.params, request.seed)
         if frame is not None:

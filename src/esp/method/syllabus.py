@@ -22,6 +22,8 @@ A syllabus is TOML (docs/method.md has the full format):
                                      # as unlocked copies (esp.method.encapsulate.copy_skill)
     swapped_copies = []              # the same, the copy's wires into the two mirror-image
                                      # skills the stage uses swapped (TURN FROM LIGHT)
+    restart_on_takeover = false      # true: the skill's oscillators, delays and derivatives
+                                     # start again whenever its sigma node turns on
 
 Loading validates everything before anything runs and explains each mistake with the
 file, the skill and the key (esp.errors.InputError).
@@ -42,7 +44,7 @@ from esp.tasks.registry import get_task, load_plugins
 
 _TOP_KEYS = {"name", "description", "defaults", "skill", "pandemonium"}
 _SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies",
-               "swapped_copies", "target_success", "hall_of_fame"}
+               "swapped_copies", "target_success", "hall_of_fame", "restart_on_takeover"}
 _ALLOW_KEYS = ("muscles", "photoreceptors", "body")
 # Settings a skill may not set in `evolution`: they come from `task` and `params`, or
 # (workers, executor) never change results and belong to the command line.
@@ -74,6 +76,7 @@ class SkillSpec:
     swapped_copies: tuple[str, ...] = ()
     target_success: float | None = None
     hall_of_fame: int | None = None
+    restart_on_takeover: bool = False
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -129,6 +132,8 @@ def syllabus_to_dict(s: Syllabus) -> dict:
             out["target_success"] = k.target_success
         if k.hall_of_fame is not None:
             out["hall_of_fame"] = k.hall_of_fame
+        if k.restart_on_takeover:
+            out["restart_on_takeover"] = True
         return out
 
     return {"name": s.name, "description": s.description, "defaults": dict(s.defaults),
@@ -278,6 +283,9 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     swapped = raw.get("swapped_copies", [])
     if not isinstance(swapped, list) or not all(isinstance(c, str) for c in swapped):
         bad(f"{where}.swapped_copies", "expected a list of skill names")
+    restart = raw.get("restart_on_takeover", False)
+    if not isinstance(restart, bool):
+        bad(f"{where}.restart_on_takeover", f"expected true or false, got {restart!r}")
     allow_raw = raw.get("allow", {})
     if not isinstance(allow_raw, Mapping):
         bad(f"{where}.allow", "expected a table (muscles, photoreceptors, body)")
@@ -295,7 +303,7 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
                      allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
                      copies=tuple(copies), swapped_copies=tuple(swapped),
                      target_success=None if target_success is None else float(target_success),
-                     hall_of_fame=fame)
+                     hall_of_fame=fame, restart_on_takeover=restart)
 
 
 def mirrored_uses(skill: SkillSpec, skills: Sequence[SkillSpec]) -> tuple[str, str] | None:

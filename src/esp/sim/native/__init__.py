@@ -67,6 +67,8 @@ class LoopStruct(ctypes.Structure):
         ("n_immediate", _I), ("immediate_rows", _P), ("immediate_after", _P),
         ("immediate_groups", _P), ("impact_window", _I), ("floor_ring", _P),
         ("rec_floor_mean", _P), ("rec_floor_peak", _P),
+        ("n_restart", _I), ("restart_rows", _P), ("clock_sigma", _P), ("restart_on", _P),
+        ("clock_origin", _P),
     ]
 
 

@@ -111,6 +111,13 @@ typedef struct {
   double* rec_floor_mean;        /* [frames] that average at each frame */
   double* rec_floor_peak;        /* [frames] its largest value over the steps since the
                                     previous frame (acc[ACC_FRAMEPEAK] collects it) */
+  /* takeover restarts (BrainSpec.clock_sigma): a node's brain time counts from
+     clock_origin[i]; restart_rows[w] turning on from 0 restarts the nodes it clocks */
+  int n_restart;
+  const int* restart_rows;       /* [n_restart] */
+  const int* clock_sigma;        /* [n] sigma row or -1 */
+  int* restart_on;               /* [n_restart] state: that sigma node was on last step */
+  long long* clock_origin;       /* [n] state */
 } esp_loop;
 
 static double clip01(double v) {
@@ -143,12 +150,31 @@ static void settle(esp_loop* L, int g) {
   L->winners[g] = best;
 }
 
+/* a restarting skill's sigma node on now and 0 the step before: its nodes' time
+   starts at the next step, their delays and derivatives empty, as at step 0 */
+static void restart(esp_loop* L, long long n) {
+  for (int w = 0; w < L->n_restart; w++) {
+    int r = L->restart_rows[w];
+    int on = L->out[r] > 0.0;
+    if (on && !L->restart_on[w]) {
+      for (int i = 0; i < L->n_nodes; i++) {
+        if (L->clock_sigma[i] != r) continue;
+        L->clock_origin[i] = n + 1;
+        L->dprev[i] = 0.0;
+        L->delay_pos[i] = 0;
+        L->delay_count[i] = 0;
+      }
+    }
+    L->restart_on[w] = on;
+  }
+}
+
 /* one brain step at step index n; returns 0 or FAIL_NODETYPE */
 static int brain_step(esp_loop* L, long long n, double dt) {
-  double t = (double)n * dt;
   memcpy(L->prev, L->out, sizeof(double) * L->n_nodes);
   for (int i = 0; i < L->n_nodes; i++) {
     const double* p = L->params + 4 * i;
+    double t = (double)(n - L->clock_origin[i]) * dt;
     double x, y, v;
     switch (L->type[i]) {
       case ESP_T_CONSTANT: v = clip01(p[0]); break;
@@ -221,6 +247,7 @@ static int brain_step(esp_loop* L, long long n, double dt) {
   }
   for (int g = L->immediate_after[m]; g < L->immediate_after[m + 1]; g++)
     settle(L, L->immediate_groups[g]);
+  restart(L, n);
   return 0;
 }
 

@@ -60,6 +60,13 @@ class LoopState:
         self.delay_buf = np.zeros(max(1, spec.delay_total))
         self.delay_pos, self.delay_count = np.zeros(n, np.int32), np.zeros(n, np.int32)
         self.winners = np.full(max(1, g), -1, np.int32)
+        self.clock_sigma = _i32(spec.clock_sigma if spec.clock_sigma is not None
+                                else np.full(max(1, n), -1))
+        self.restart_rows = _i32(spec.restart_sigmas if spec.restart_sigmas is not None
+                                 else [])
+        self.clock_origin = np.zeros(max(1, n), np.int64)
+        # on before the first step, so a sigma node driven from the start never restarts
+        self.restart_on = np.ones(max(1, len(self.restart_rows)), np.int32)
         self.muscle_signal, self.ctrl = np.zeros(max(1, nm)), np.zeros(max(1, nm))
         self.receptor_signal = np.zeros(max(1, nr))
         self.floor_seg = np.zeros(max(1, ns))
@@ -130,13 +137,14 @@ class LoopState:
             "immediate_rows": _i32(s.immediate_rows),
             "immediate_after": _i32(s.immediate_after),
             "immediate_groups": _i32(s.immediate_groups),
+            "restart_rows": self.restart_rows if len(self.restart_rows) else _i32([-1]),
         }
         ptr = {k: v.ctypes.data for k, v in keep.items()}
         for name in ("out", "prev", "dprev", "delay_buf", "delay_pos", "delay_count",
                      "winners", "override_row", "override_value", "body_segment",
                      "muscle_signal", "receptor_signal", "ctrl", "floor_seg", "acc", "ist",
                      "geom_target", "target_lethal", "target_force", "target_touch",
-                     "floor_ring"):
+                     "floor_ring", "clock_sigma", "restart_on", "clock_origin"):
             ptr[name] = getattr(self, name).ctypes.data
         ptr["light_strength"] = self.strengths.ctypes.data
         for name, arr in self.rec.items():
@@ -150,7 +158,7 @@ class LoopState:
             record_every=self.record_every, max_frames=self.max_frames,
             n_targets=self.n_targets, impact_force=self.impact_force,
             n_immediate=len(s.immediate_rows), impact_window=self.impact_window,
-            **ptr,
+            n_restart=len(self.restart_rows), **ptr,
         )
 
 
