@@ -10,7 +10,8 @@ HEADER = """# Brain nodes
 Generated from `esp/brain/nodes.py` by `python -m esp.brain.docs > docs/brain.md`; a test
 checks it is up to date. Every output is in [0, 1]. `x`, `y`, `z` are the first, second
 and third inputs (a missing input reads 0), `t` is brain time (physics step count times
-timestep) and `dt` the timestep. The brain steps once per physics step with a
+timestep; for the nodes of a skill learned with `restart_on_takeover`, counted from its
+latest takeover: docs/method.md) and `dt` the timestep. The brain steps once per physics step with a
 synchronous update: every new output is computed from the previous step's outputs;
 sensor nodes output the current reading; drive overrides then hold chosen nodes. The
 *immediate* nodes (sigma, gate: the parts encapsulation adds) come last, in dependency
