@@ -237,6 +237,40 @@ def test_a_press_within_a_body_length_of_the_target_is_no_part_of_the_gait():
     assert far[0] == far[1]  # never near it: every press counts
 
 
+def test_what_follows_the_arrival_at_the_target_is_no_part_of_the_gait():
+    from pathlib import Path
+
+    import numpy as np
+
+    from esp.method.control import _approach_press, drive_nodes
+    from esp.tasks.evaluate import EvalRequest, prepare, run_scenario
+    from esp.tasks.fight import edge_distance, target_scenario
+    from esp.tasks.light import measured
+    from esp.tasks.registry import get_task
+
+    # Walking straight on (FORWARD alone), the creature crosses a disc 2.5 m ahead and
+    # walks on for several body lengths: only the presses before it first came within a
+    # body length of the disc's edge count.
+    walker = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "paper-s1"
+                         / "05-move-to-light.json")
+    raw = {"duration": 8.0, "settle": 0.5}
+    scene = target_scenario(get_task("attack").parse_params(dict(raw)), "disc", 0.0,
+                            distance=2.5)
+    _, _, _, built, brain = prepare(walker, EvalRequest(task="attack", params=raw), [scene])
+    result = run_scenario(built, brain, scene,
+                          drive=drive_nodes(walker, {"FORWARD LOCOMOTION": 1.0}))
+    length = float(built.plan.body_length)
+    near = np.array([edge_distance(c, scene, result) <= length for c in result.com])
+    start = measured(result, scene.settle)
+    arrival = start + int(np.argmax(near[start:]))
+    assert near[arrival] and arrival > start  # an approach, then the arrival
+    assert not near[-1]  # ... and it walked on, away from the disc
+    approach = _approach_press(result, scene, built)
+    assert approach == max(result.floor_peak[start:arrival])
+    # it pressed harder once past the disc, more than a body length from it
+    assert max(result.floor_peak[arrival:][~near[arrival:]]) > approach
+
+
 def test_a_stage_with_copies_starts_from_the_creature_and_from_its_copy(tmp_path):
     import dataclasses
     import sqlite3

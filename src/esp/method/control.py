@@ -137,21 +137,26 @@ def measure_gait_peak(genome: Genome, params: Mapping | None = None, seed: int =
 
 def _approach_press(result, scenario, built) -> float:
     """A rollout's hardest 50-ms press after settling, N; with a target in the scene,
-    only while the centre of mass is more than a body length from the target's edge.
-    ATTACK counts a strong press that close as a hit (its criterion: within one body
-    length), so it is not a step a strike must stand out from; seed 7's MOVE TO LIGHT
-    pressed 3.3 to 4.0 body weights in 16 of 17 approaches and 6.68 once, on top of the
-    disc, which set ATTACK's level over every blow its STRIKE had."""
+    only during the approach: until the centre of mass first comes within a body length
+    of the target's edge. ATTACK counts a strong press that close as a hit (its
+    criterion: within one body length), so it is not a step a strike must stand out
+    from; seed 7's MOVE TO LIGHT pressed 3.3 to 4.0 body weights in 16 of 17 approaches
+    and 6.68 once, on top of the disc, which set ATTACK's level over every blow its
+    STRIKE had. Nor is what follows the arrival: seed 11's MOVE TO LIGHT reached a disc,
+    stood on it for 3.6 s, was thrown 2.6 body lengths off it (32 body weights) and
+    landed with 7.83, against 3.3 to 4.5 in every approach, which set the level there."""
     from esp.tasks.fight import edge_distance
     from esp.tasks.light import measured
 
     if not scenario.scene.targets:
         return float(result.max_floor_force)
     length = float(built.plan.body_length)
-    start = measured(result, scenario.settle)
-    far = [float(result.floor_peak[k]) for k in range(start, len(result.times))
-           if edge_distance(result.com[k], scenario, result) > length]
-    return max(far, default=0.0)
+    approach = []
+    for k in range(measured(result, scenario.settle), len(result.times)):
+        if edge_distance(result.com[k], scenario, result) <= length:
+            break
+        approach.append(float(result.floor_peak[k]))
+    return max(approach, default=0.0)
 
 
 def _every_direction(task: str, params: Mapping) -> dict:
