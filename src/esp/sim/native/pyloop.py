@@ -113,6 +113,8 @@ class LoopState:
         scheduled for `values` (BrainSpec.holding) as `spec`."""
         if spec is not None:
             self.spec = spec
+            if self.brain is not None:  # the Python backend's brain reads the schedule too
+                self.brain.spec = spec
         self.overrides = dict(values)
         self.override_row = _i32(list(values))
         self.override_value = _f64(list(values.values()))
