@@ -20,8 +20,9 @@ one where that skill is preserved and can be switched on and off as a unit:
    them; new ones may still be added where the syllabus allows) and, with `lock_body`
    (every skill; the runner passes it from the first on), every segment and joint.
 6. `Skill(name, sigma, nodes, restart_on_takeover)` is appended to `genome.skills`
-   (nodes: the skill's nodes and its gates) and `genome.pandemonium` becomes the syllabus groups restricted to the
-   skills learned so far (groups of fewer than two are left out until complete).
+   (nodes: the skill's nodes and its gates) and `genome.pandemonium` becomes the
+   syllabus groups restricted to the skills learned so far (groups of fewer than two
+   are left out until complete).
 
 Sigma nodes stay unlocked so later stages may wire into them (esp.genome.mutate keeps
 every wire a sigma node has from a locked node).
