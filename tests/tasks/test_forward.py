@@ -161,3 +161,29 @@ def test_max_press_scales_a_hard_stepping_gait_by_its_hardest_step():
     assert soft["peak_body_weights"] == plain["peak_body_weights"]
     assert soft["score"] == pytest.approx(plain["score"] * 1.5 / plain["peak_body_weights"])
     assert loose["score"] == plain["score"]
+
+
+def test_unit_length_pays_a_long_body_in_its_own_lengths_and_a_short_one_in_metres():
+    # zoo/forward's body: with unit_length under its length, speed is paid in body
+    # lengths per second; with unit_length over it, in lengths of unit_length metres.
+    walker = load_genome(Path(__file__).parents[2] / "zoo" / "forward.json")
+
+    def run(unit_length):
+        ev = evaluate_genome(walker, EvalRequest(task="forward", params={
+            "duration": 3.0, "unit_length": unit_length}))
+        assert ev.failure is None, ev.failure
+        return ev.details["scenarios"][0]
+
+    metres = run(0.0)
+    speed, per_length = metres["speed"], metres["body_lengths_per_second"]
+    length = speed / per_length
+    own, long_unit = run(length / 2), run(length * 2)
+    p = ForwardParams()
+    assert metres["paid_speed"] == speed and speed > 3 * p.step
+    assert own["paid_speed"] == pytest.approx(per_length)
+    assert long_unit["paid_speed"] == pytest.approx(speed / (length * 2))
+    assert own["score"] == pytest.approx(forward_fitness(
+        per_length, own["efficiency"], p.step, p.max_speed))
+    assert long_unit["score"] == pytest.approx(forward_fitness(
+        speed / (length * 2), long_unit["efficiency"], p.step, p.max_speed))
+    assert long_unit["score"] < own["score"]

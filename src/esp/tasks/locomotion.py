@@ -10,7 +10,13 @@ muscle slack, and every muscle held at its mean activation), capped at s_max; e 
 / (mass * g * distance). Speed is the primary factor; among creatures of about the same
 speed the efficient one wins. With `max_press` m > 0 the fitness is also multiplied by
 min(1, m / the hardest 50-ms floor force in body weights): a light-footed gait keeps
-its score, so that a later STRIKE's blow can be told from its steps.
+its score, so that a later STRIKE's blow can be told from its steps. With `unit_length`
+u > 0, s (and step and s_max with it) is counted in lengths of max(u, the body length)
+per second rather than in metres: the held-out criterion asks a body length per second,
+and a body longer than u earns its score only by walking as many of its own lengths as
+a body of u metres walks metres (seed 12's 1.17-m body met the metre target at 1.03 of
+its lengths per second and fell under 1 on two held-out floors); a shorter body is still
+paid in metres, so shrinking the body earns nothing.
 
 What cannot be cheated, and why:
 - measurement starts after `settle` seconds, and whatever distance a twin covers
@@ -46,7 +52,9 @@ class ForwardParams:
     (esp.tasks.registry.training_frictions); fitness is the mean over the floors.
     floors: how many floors with s > 0 (odd, at least 3), spaced in ratio.
     max_press: m > 0 scales the score by min(1, m / the hardest floor force over 50 ms
-    while measured, in body weights), 0 leaves it alone (esp.tasks.registry.press_scale)."""
+    while measured, in body weights), 0 leaves it alone (esp.tasks.registry.press_scale).
+    unit_length: u > 0 counts speed, step and max_speed in lengths of max(u, the body
+    length) per second, 0 in metres per second (module docstring)."""
 
     duration: float = 10.0
     settle: float = 1.0
@@ -55,6 +63,12 @@ class ForwardParams:
     friction_spread: float = 0.0
     floors: int = 3
     max_press: float = 0.0
+    unit_length: float = 0.0
+
+
+def paid_length(params: ForwardParams, body_length: float) -> float:
+    """The length, in metres, that speed is counted in (1 m without `unit_length`)."""
+    return max(params.unit_length, body_length) if params.unit_length > 0 else 1.0
 
 
 def forward_fitness(speed: float, efficiency: float, step: float, max_speed: float) -> float:
@@ -102,10 +116,12 @@ class ForwardLocomotion(Task):
         mass = float(built.model.body_subtreemass[built.root_body])
         eff = efficiency(float(result.muscle_work), mass, distance)
         scale, peak = press_scale(result, built, params.max_press)
-        fitness = scale * forward_fitness(speed, eff, params.step, params.max_speed)
         length = built.plan.body_length
+        paid = speed / paid_length(params, length)
+        fitness = scale * forward_fitness(paid, eff, params.step, params.max_speed)
         return fitness, {
             "speed": speed,
+            "paid_speed": paid,
             "peak_body_weights": peak,
             "passive_speed": passive_distance / scenario.duration,
             "efficiency": eff,
