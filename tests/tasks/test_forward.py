@@ -15,6 +15,15 @@ from esp.tasks.locomotion import ForwardParams, forward_fitness
 FORWARD = EvalRequest(task="forward", params={"duration": 4.0})
 
 
+def zoo_walk_figures(**params) -> dict:
+    """zoo/forward's figures on a 3-s FORWARD LOCOMOTION trial with these params."""
+    walker = load_genome(Path(__file__).parents[2] / "zoo" / "forward.json")
+    ev = evaluate_genome(walker, EvalRequest(task="forward", params={"duration": 3.0,
+                                                                     **params}))
+    assert ev.failure is None, ev.failure
+    return ev.details["scenarios"][0]
+
+
 def speed_of(evaluation) -> float:
     assert evaluation.failure is None, evaluation.failure
     return evaluation.details["scenarios"][0]["speed"]
@@ -147,13 +156,8 @@ def test_five_floors_add_two_between_and_a_bad_count_names_the_field():
 def test_max_press_scales_a_hard_stepping_gait_by_its_hardest_step():
     # zoo/forward walks pressing more than 1.5 body weights over 50 ms: max_press 1.5
     # scales its score by 1.5 / peak; a cap above the peak changes nothing.
-    walker = load_genome(Path(__file__).parents[2] / "zoo" / "forward.json")
-
     def run(max_press):
-        ev = evaluate_genome(walker, EvalRequest(task="forward", params={
-            "duration": 3.0, "max_press": max_press}))
-        assert ev.failure is None, ev.failure
-        return ev.details["scenarios"][0]
+        return zoo_walk_figures(max_press=max_press)
 
     plain, soft = run(0.0), run(1.5)
     loose = run(plain["peak_body_weights"] + 0.1)
@@ -166,13 +170,8 @@ def test_max_press_scales_a_hard_stepping_gait_by_its_hardest_step():
 def test_unit_length_pays_a_long_body_in_its_own_lengths_and_a_short_one_in_metres():
     # zoo/forward's body: with unit_length under its length, speed is paid in body
     # lengths per second; with unit_length over it, in lengths of unit_length metres.
-    walker = load_genome(Path(__file__).parents[2] / "zoo" / "forward.json")
-
     def run(unit_length):
-        ev = evaluate_genome(walker, EvalRequest(task="forward", params={
-            "duration": 3.0, "unit_length": unit_length}))
-        assert ev.failure is None, ev.failure
-        return ev.details["scenarios"][0]
+        return zoo_walk_figures(unit_length=unit_length)
 
     metres = run(0.0)
     speed, per_length = metres["speed"], metres["body_lengths_per_second"]
