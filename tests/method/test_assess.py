@@ -5,6 +5,7 @@ and with the criteria; held-out scenarios are not the training ones; bad input e
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import sqlite3
 from pathlib import Path
@@ -16,8 +17,10 @@ from esp.method.assess import (
     CRITERIA,
     SWEEP_BEARINGS,
     SWEEP_DISTANCES,
+    SWEEP_FRICTIONS,
     SWEEP_TASKS,
     heldout_scenarios,
+    paper_tasks,
     sweep_scenarios,
 )
 from esp.tasks.registry import get_task, task_names
@@ -242,6 +245,33 @@ def test_the_sweep_meets_every_bearing_at_every_distance_and_no_training_scene(t
     assert [s.name for s in sweep] == [s.name for s in sweep_scenarios(task, params, 2)]
     if task == "fight_or_flight":
         assert [s.scene.targets[0].kind for s in lit] == ["disc", "stack"] * (len(lit) // 2)
+
+
+@pytest.mark.parametrize("skill", ["FORWARD LOCOMOTION", "LEFT TURN", "STRIKE"])
+def test_the_body_sweep_lays_every_held_out_trial_on_every_sweep_floor(skill):
+    # The paper syllabus's parameters: a turn's and a STRIKE's walks as held out, on
+    # floors from the held-out set's slipperiest to its grippiest.
+    task, params = paper_tasks()[skill]
+    parsed = get_task(task).parse_params(dict(params))
+    held, sweep = heldout_scenarios(task, parsed, 1), sweep_scenarios(task, parsed, 1)
+    per_floor = len(held) // 4
+    assert len(sweep) == per_floor * len(SWEEP_FRICTIONS) > len(held)
+    floors = [s.scene.floor_friction for s in sweep]
+    assert sorted(set(floors)) == list(SWEEP_FRICTIONS)
+    assert min(floors) == min(s.scene.floor_friction for s in held)
+    assert max(floors) == max(s.scene.floor_friction for s in held)
+    assert all(floors.count(f) == per_floor for f in SWEEP_FRICTIONS)
+    def walks(scenarios):
+        return {w for s in scenarios for w in re.findall(r"walked [0-9.]+ s", s.name)}
+
+    if task == "forward":
+        assert not walks(sweep)
+    elif task == "strike":  # the walks as long as ATTACK's approach, as held out
+        long = {w for w in walks(held) if float(w.split()[1]) >= 2.5}
+        assert len(long) == 4 and long <= walks(sweep)
+    else:
+        assert walks(sweep) == walks(held) and len(walks(held)) == 4
+    assert [repr(s) for s in sweep] == [repr(s) for s in sweep_scenarios(task, parsed, 2)]
 
 
 def test_assess_with_the_sweep_reports_and_prints_it(tmp_path, capsys):

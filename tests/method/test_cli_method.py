@@ -229,9 +229,17 @@ def test_collect_with_the_sweep_reports_the_final_creature_on_it(finished, tmp_p
     assert main(["collect", str(finished), "--out", str(out), "--sweep", "--workers",
                  "2"]) == 0
     report = json.loads((out / "assess.json").read_text())
-    # the body skills' sweep is their held-out set: the same figures, over two workers
+    # the body skills' sweep lays their held-out trials on 12 floors, the held-out set's
+    # slipperiest and grippiest among them: those trials' figures the same, over two
+    # workers
     assert report["sweep"]["sweep"] is True
-    assert report["sweep"]["skills"] == report["final"]["skills"]
+    for swept, held in zip(report["sweep"]["skills"], report["final"]["skills"],
+                           strict=True):
+        assert swept["trials"] == 3 * held["trials"]
+        by_name = {r["scenario"]: r for r in swept["results"]}
+        shared = [r for r in held["results"] if r["scenario"] in by_name]
+        assert len(shared) == held["trials"] // 2
+        assert all(by_name[r["scenario"]] == r for r in shared)
     assert "on the sweep (`esp assess --sweep`)" in (out / "README.md").read_text()
     assert main(["collect", str(out), "--rescore"]) == 0
     assert json.loads((out / "assess.json").read_text())["sweep"] == report["sweep"]

@@ -138,27 +138,35 @@ TARGET_KINDS = {"attack": ("disc",), "retreat": ("stack",), "fight_or_flight": (
 LONG_WALK = 2.5
 
 
+BODY_TASKS = ("forward", "left_turn", "right_turn", "strike")
+
+
+def floor_scenarios(task: str, params, frictions: Sequence[float]) -> list[Scenario]:
+    """A body skill's trials on floors of these frictions; with `lead_in`, a turn's
+    floors again after walks between and beyond training's, a STRIKE's after such walks
+    and then after walks as long as ATTACK's approach (four walk lengths, in turn, when
+    there are more floors than four)."""
+    sc = [Scenario(name=f"floor friction {friction:g}", scene=Scene(floor_friction=friction),
+                   duration=params.duration, settle=params.settle) for friction in frictions]
+    if task in ("left_turn", "right_turn") and params.lead_in > 0:
+        sc += [with_walk(s, params.lead_in * (k % 4 + 0.5) / 2.0)
+               for k, s in enumerate(list(sc))]
+    if task == "strike" and params.lead_in > 0:
+        # lights, with lead_light, between the trained directions
+        lit = [with_lead_light(s, params, 360.0 * (k + 0.5) / len(sc))
+               for k, s in enumerate(sc)]
+        sc = [with_walk(s, params.lead_in * (1.0 + (k + 0.5) / len(sc)))
+              for k, s in enumerate(lit)] + [
+              with_walk(s, LONG_WALK + 2.0 * (k % 4)) for k, s in enumerate(lit)]
+    return sc
+
+
 def heldout_scenarios(task: str, params, seed: int) -> list[Scenario]:
     """Scenarios of `task` that its training never ran (docs/assess.md lists them)."""
     rng = np.random.default_rng(np.random.SeedSequence([seed, 0xA55E55]))
     sc: list[Scenario] = []
-    if task in ("forward", "left_turn", "right_turn", "strike"):
-        for friction in HELD_OUT_FRICTIONS:
-            sc.append(Scenario(name=f"floor friction {friction:g}",
-                               scene=Scene(floor_friction=friction),
-                               duration=params.duration, settle=params.settle))
-        if task in ("left_turn", "right_turn") and params.lead_in > 0:
-            # each held-out floor again after walks between and beyond training's
-            sc += [with_walk(s, params.lead_in * (k + 0.5) / 2.0)
-                   for k, s in enumerate(list(sc))]
-        if task == "strike" and params.lead_in > 0:
-            # walks between and beyond training's, then walks as long as ATTACK's approach
-            # (lights, with lead_light, between the trained directions)
-            lit = [with_lead_light(s, params, 360.0 * (k + 0.5) / len(sc))
-                   for k, s in enumerate(sc)]
-            sc = [with_walk(s, params.lead_in * (1.0 + (k + 0.5) / len(sc)))
-                  for k, s in enumerate(lit)] + [
-                  with_walk(s, LONG_WALK + 2.0 * k) for k, s in enumerate(lit)]
+    if task in BODY_TASKS:
+        sc = floor_scenarios(task, params, HELD_OUT_FRICTIONS)
     elif task in ("turn_to_light", "turn_from_light"):
         angles = (20.0, -20.0, 90.0, -90.0, 165.0, -165.0) if task == "turn_to_light" else (
             5.0, -5.0, 45.0, -45.0, 110.0, -110.0, 180.0)
@@ -196,13 +204,23 @@ SWEEP_BEARINGS = 16
 SWEEP_DISTANCES = (0.6, 1.0, 1.4)
 SWEEP_TASKS = ("turn_to_light", "turn_from_light", "move_to_light", "attack", "retreat",
                "fight_or_flight")
+# The body skills' sweep: SWEEP_FLOORS floors in even ratio across the held-out span,
+# its ends included. The held-out set's four floors are the same at every seed, and one
+# floor decides a quarter of FORWARD's figure: seed 13's FORWARD made 1.2 to 1.78 body
+# lengths per second on 12 of 13 floors from friction 1 to 2 and 0.41 on 1.5 alone.
+SWEEP_FLOORS = 12
+SWEEP_FRICTIONS = tuple(round(HELD_OUT_FRICTIONS[0] * (HELD_OUT_FRICTIONS[-1]
+                                                       / HELD_OUT_FRICTIONS[0])
+                              ** (k / (SWEEP_FLOORS - 1)), 3) for k in range(SWEEP_FLOORS))
 
 
 def sweep_scenarios(task: str, params, seed: int = 1) -> list[Scenario]:
     """A light or target task's scenes at every SWEEP_BEARINGS bearing and
     SWEEP_DISTANCES distance (with MOVE TO LIGHT's two moving lights and ATTACK's dark
-    scene, as held out); the same at every seed. Other tasks: their held-out scenarios
-    (the body skills' floors and walks are already laid out, not sampled)."""
+    scene, as held out), a body skill's on every SWEEP_FRICTIONS floor (with its walks,
+    as held out); the same at every seed. Other tasks: their held-out scenarios."""
+    if task in BODY_TASKS:
+        return floor_scenarios(task, params, SWEEP_FRICTIONS)
     if task not in SWEEP_TASKS:
         return heldout_scenarios(task, params, seed)
     step = 360.0 / SWEEP_BEARINGS
@@ -325,7 +343,8 @@ def table(report: dict, scenarios: bool = False) -> str:
     """The report as text: one line per skill, with `scenarios` one more per scenario
     (its score, + for a success, and the figures the skill's criterion reads)."""
     lines = [f"sweep: light and target skills at {SWEEP_BEARINGS} bearings and "
-             f"{len(SWEEP_DISTANCES)} distances"] if report.get("sweep") else []
+             f"{len(SWEEP_DISTANCES)} distances, body skills on {SWEEP_FLOORS} floors"
+             ] if report.get("sweep") else []
     lines.append(f"{'skill':<20} {'task':<16} {'trials':>6} {'success':>8} {'score':>7}  "
                  "criterion")
     for s in report["skills"]:
