@@ -76,6 +76,7 @@ def test_round_trip_through_dict_is_exact():
     ("target_fitness = nan", "target_fitness", "finite"),
     ("stall_generations = -1", "stall_generations", "0 (never) or more"),
     ("validation_draws = 0", "validation_draws", "[1, 50]"),
+    ("choice_draws = 51", "choice_draws", "[1, 50]"),
     ("stall_generations = 5\nvary_angle = 30.0", "stall_generations", "do not compare"),
     ("stall_generations = 5\nvary_friction = 0.3", "stall_generations", "do not compare"),
     ("vary_friction = 1.5", "vary_friction", "[0, 1]"),

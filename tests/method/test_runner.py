@@ -4,12 +4,13 @@ MuJoCo, champions before and after encapsulation, retries, resume mid-stage, hum
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import pytest
 
 from esp.evolve.executors import SerialExecutor
 from esp.genome.codec import load_genome
-from esp.method.attempts import CHOICE_DRAWS, choice_requests
+from esp.method.attempts import choice_requests
 from esp.method.runner import (
     RunPlan,
     create_run,
@@ -90,10 +91,12 @@ def test_attempts_that_all_miss_are_compared_on_one_common_set_of_scenes(tmp_pat
         compared = {a: store.champion(i, "compared")[1] for a, i in ((1, first), (2, second))}
         picked = store.champion(first, "picked") or store.champion(second, "picked")
         best = {a: store.champion(i, "best")[1] for a, i in ((1, first), (2, second))}
-    # the set: the task's own scenes and CHOICE_DRAWS validation draws, seeded alike for
+    # the set: the task's own scenes and choice_draws validation draws, seeded alike for
     # both attempts (the skill's attempt-0 seed), not each attempt's own validation
     requests = choice_requests(stage_settings(p, 0, 0))
-    assert len(requests) == 1 + CHOICE_DRAWS
+    assert len(requests) == 1 + stage_settings(p, 0, 0).choice_draws == 7
+    more = choice_requests(replace(stage_settings(p, 0, 0), choice_draws=10))
+    assert len(more) == 11 and [r.seed for r in more[:7]] == [r.seed for r in requests]
     assert len({r.seed for r in requests}) == len(requests)
     assert all(r.variation == (30.0, 0.0, 0.0, 0.0) for r in requests[1:])
     for a in (1, 2):

@@ -137,6 +137,10 @@ class EvolutionSettings:
     validation_draws: int = _opt(
         3, "scene sets each champion candidate is scored on when a pick is validated: the "
         "task's own and this many - 1 fresh draws (esp.evolve.loop._validated)", cli=True)
+    choice_draws: int = _opt(
+        6, "fresh draws of the validation variation, besides the task's own scenes, in "
+        "the set an ESP skill's attempts are compared on and its hall-of-fame candidates "
+        "are scored on (esp.method.attempts)", cli=True)
     selection: str = _opt("rank", "parent selection: 'rank' or 'proportional'", cli=True)
     survivors: float = _opt(
         0.25, "fraction of each generation, best first, that may become parents", cli=True)
@@ -405,8 +409,9 @@ def _check(s: EvolutionSettings, source: str) -> None:
     for name in ("vary_friction", "validate_friction"):
         if not 0.0 <= getattr(s, name) <= 1.0:
             bad(name, f"must be in [0, 1], got {getattr(s, name)}")
-    if not 1 <= s.validation_draws <= 50:
-        bad("validation_draws", f"must be in [1, 50], got {s.validation_draws}")
+    for name in ("validation_draws", "choice_draws"):
+        if not 1 <= getattr(s, name) <= 50:
+            bad(name, f"must be in [1, 50], got {getattr(s, name)}")
     if not 0.0 <= s.vary_lead_in <= 60.0:
         bad("vary_lead_in", f"must be in [0, 60] seconds, got {s.vary_lead_in}")
     if not 0.0 < s.survivors <= 1.0:

@@ -8,10 +8,10 @@ kinder draw (seed 1's STRIKE on five floors: attempt 2 recorded 0.702 against 0.
 on this common set, 35 scenes, it scored 0.651 against 0.742 and struck in 20 where
 attempt 1 struck in 29, and held-out it struck on 3 of 8 floors and walks against 8).
 So every attempt's champion is scored again on one common set: the task's own scenes
-and CHOICE_DRAWS draws of the stage's validation variation (its scenario variation, or
-validate_angle and validate_distance, with floors varied by validate_friction), seeded
-by the run and the skill but not the attempt, with the task parameters the stage ends
-on (after shaping).
+and `choice_draws` draws (6 unless the skill says) of the stage's validation variation
+(its scenario variation, or validate_angle and validate_distance, with floors varied by
+validate_friction), seeded by the run and the skill but not the attempt, with the task
+parameters the stage ends on (after shaping).
 The highest mean goes on (ties: the earlier attempt). Each score is kept as the
 attempt's "compared" champion, so a resumed run reads it rather than running it again.
 
@@ -31,7 +31,7 @@ earlier attempt).
 A skill with `hall_of_fame = N` takes each attempt's champion from a wider field than
 the loop's last generation: the best of each of the attempt's last N generations under
 the task's final parameters (after shaping), with the loop's champion, each scored on
-the attempt's own scenes and CHOICE_DRAWS fresh draws of its validation variation
+the attempt's own scenes and `choice_draws` fresh draws of its validation variation
 (seeded by the attempt, so not the common set the check and the comparison use). The
 highest share passed by the assessment's criterion wins (then the highest mean; ties:
 the loop's champion, then the later generation). Under scenario variation a
@@ -57,8 +57,6 @@ from esp.method.assess import CRITERIA, success_rate
 from esp.store.db import IndividualRow, RunStore
 from esp.tasks.evaluate import EvalRequest, Evaluation
 
-CHOICE_DRAWS = 6
-
 
 def choice_requests(settings: EvolutionSettings) -> list[EvalRequest]:
     """The common set the attempts are compared on; `settings` are the skill's with the
@@ -70,7 +68,7 @@ def choice_requests(settings: EvolutionSettings) -> list[EvalRequest]:
     return [own] + [EvalRequest(task=settings.task, params=params,
                                 seed=validation_seed(settings.seed, d),
                                 variation=settings.validation)
-                    for d in range(1, CHOICE_DRAWS + 1)]
+                    for d in range(1, settings.choice_draws + 1)]
 
 
 def attempt_champion(store: RunStore, stage_id: int) -> tuple[int, IndividualRow] | None:
