@@ -209,9 +209,8 @@ SWEEP_TASKS = ("turn_to_light", "turn_from_light", "move_to_light", "attack", "r
 # floor decides a quarter of FORWARD's figure: seed 13's FORWARD made 1.2 to 1.78 body
 # lengths per second on 12 of 13 floors from friction 1 to 2 and 0.41 on 1.5 alone.
 SWEEP_FLOORS = 12
-SWEEP_FRICTIONS = tuple(round(HELD_OUT_FRICTIONS[0] * (HELD_OUT_FRICTIONS[-1]
-                                                       / HELD_OUT_FRICTIONS[0])
-                              ** (k / (SWEEP_FLOORS - 1)), 3) for k in range(SWEEP_FLOORS))
+SWEEP_FRICTIONS = tuple(round(float(f), 3) for f in np.geomspace(
+    HELD_OUT_FRICTIONS[0], HELD_OUT_FRICTIONS[-1], SWEEP_FLOORS))
 
 
 def sweep_scenarios(task: str, params, seed: int = 1) -> list[Scenario]:
