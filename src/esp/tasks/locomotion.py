@@ -16,7 +16,9 @@ per second rather than in metres: the held-out criterion asks a body length per 
 and a body longer than u earns its score only by walking as many of its own lengths as
 a body of u metres walks metres (seed 12's 1.17-m body met the metre target at 1.03 of
 its lengths per second and fell under 1 on two held-out floors); a shorter body is still
-paid in metres, so shrinking the body earns nothing.
+paid in metres, so a body gains nothing by shrinking below u. Measured once (seed 12,
+u = 1: the body shrank to 1.00 m and passed no more floors; docs/results.md), so off
+in the paper syllabus.
 
 What cannot be cheated, and why:
 - measurement starts after `settle` seconds, and whatever distance a twin covers
