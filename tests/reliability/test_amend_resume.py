@@ -97,3 +97,36 @@ def test_a_plain_evolution_run_takes_no_syllabus(tmp_path):
     assert killed.returncode == -signal.SIGKILL, killed.stderr
     refused = run("resume", folder, "--syllabus", "turns")
     assert refused.returncode == 2 and "plain evolution run" in refused.stderr
+
+
+def with_forward_attempts(text: str, attempts: int) -> str:
+    old = 'name = "FORWARD LOCOMOTION"\ntask = "forward"\nattempts = 2\n'
+    assert old in text
+    return text.replace(old, old.replace("attempts = 2", f"attempts = {attempts}"))
+
+
+def test_a_begun_stage_not_yet_picked_may_take_more_attempts(tmp_path):
+    folder = tmp_path / "run"
+    killed = run("evolve", "--out", folder, *ARGS, kill_at="recorded:1")
+    assert killed.returncode == -signal.SIGKILL, killed.stderr
+    more = tmp_path / "turns-three.toml"
+    more.write_text(with_forward_attempts(TURNS, 3))
+    done = run("resume", folder, "--syllabus", more)
+    assert done.returncode == 0, done.stderr
+    with sqlite3.connect(folder / "run.db") as conn:
+        names = [r[0] for r in conn.execute("SELECT name FROM stages ORDER BY position")]
+    # 2 generations of 0.6 s never walk to the target 0.4: every attempt runs
+    assert names[:3] == ["FORWARD LOCOMOTION", "FORWARD LOCOMOTION (attempt 2)",
+                         "FORWARD LOCOMOTION (attempt 3)"]
+
+
+@pytest.mark.parametrize("attempts", [3, 1])
+def test_a_picked_stage_keeps_its_attempts(after_first_stage, tmp_path, attempts):
+    before = stored_settings(after_first_stage)
+    changed = tmp_path / "turns-attempts.toml"
+    changed.write_text(with_forward_attempts(TURNS, attempts))
+    refused = run("resume", after_first_stage, "--syllabus", changed)
+    assert refused.returncode == 2
+    assert str(changed) in refused.stderr and "FORWARD LOCOMOTION" in refused.stderr
+    assert "it may only take more" in refused.stderr
+    assert stored_settings(after_first_stage) == before

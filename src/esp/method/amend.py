@@ -4,8 +4,10 @@ A whole `paper` run outlasts a session, and the method improves meanwhile: a run
 with one syllabus can take another for the stages it has not begun. Every skill it has
 begun (or whose stage came with its start creature) must stay exactly as the run has
 it, and so must the pandemonium groups: what the run has already evolved and
-encapsulated was made under them. The amended plan is written back to the run's
-settings, with a record of each amendment, so later resumes go on under it.
+encapsulated was made under them. The one change a begun stage may take is more
+`attempts`, while it has not yet picked the attempt it goes on with. The amended plan
+is written back to the run's settings, with a record of each amendment, so later
+resumes go on under it.
 """
 
 from __future__ import annotations
@@ -30,6 +32,18 @@ def begun_skills(plan: RunPlan, store: RunStore) -> tuple[str, ...]:
     return tuple(names[:last + 1])
 
 
+def more_attempts_allowed(had: int, wants: int, skill: str, store: RunStore) -> bool:
+    """A begun stage may be given more attempts while none of its attempts has been
+    picked: the attempts run so far stay exactly as they are (each has its own seeds),
+    and the choice between them is still to come. A skill the start creature came with
+    has no stage to add to."""
+    if wants <= had:
+        return False
+    ids = [s["id"] for s in store.stages()
+           if s["name"] == skill or s["name"].startswith(f"{skill} (attempt ")]
+    return bool(ids) and all(store.champion(i, "picked") is None for i in ids)
+
+
 def amend_plan(plan: RunPlan, syllabus: Syllabus, store: RunStore) -> RunPlan:
     """`plan` with `syllabus` for the stages the run has not begun (InputError naming
     the syllabus file and what differs if a begun stage would change)."""
@@ -45,7 +59,13 @@ def amend_plan(plan: RunPlan, syllabus: Syllabus, store: RunStore) -> RunPlan:
                              f"this syllabus has {have!r}")
         changed = sorted(k for k in old_skills[i].keys() | new_skills[i].keys()
                          if old_skills[i].get(k) != new_skills[i].get(k))
-        if changed:
+        had, wants = plan.syllabus.skills[i].attempts, syllabus.skills[i].attempts
+        if changed == ["attempts"]:
+            if not more_attempts_allowed(had, wants, name, store):
+                raise InputError(source, f"skill {name!r}", f"the run has begun this stage "
+                                 f"with {had} attempts; it may only take more, and only "
+                                 "before it has picked the attempt it goes on with")
+        elif changed:
             raise InputError(source, f"skill {name!r}", "the run has begun this stage, so it "
                              f"must stay as the run has it ({', '.join(changed)} differ)")
         for attempt in range(1, plan.syllabus.skills[i].attempts + 1):
