@@ -87,6 +87,23 @@ def test_target_fitness_stops_the_stage_early(tmp_path):
         assert store.stages()[0]["finished"]
 
 
+def test_a_target_met_ends_the_stage_only_once_accept_takes_its_champion(tmp_path):
+    easy = EvolutionSettings(**{**SETTINGS.__dict__, "target_fitness": 0.0})
+    seen = []
+
+    def after_two(genome):  # refuses the champions of generations 0 and 1
+        seen.append(genome)
+        return len(seen) > 2
+
+    result = run_into(tmp_path / "run", SerialExecutor(), easy, accept=after_two)
+    assert result.reached_target and len(result.history) == 3
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        bests = [store.champion(1, "best")[1].genome]
+    assert seen[-1] == bests[0] == result.champion.genome
+    refused = run_into(tmp_path / "never", SerialExecutor(), easy, accept=lambda g: False)
+    assert len(refused.history) == SETTINGS.generations and not refused.reached_target
+
+
 def test_a_target_met_while_shaping_eases_the_task_does_not_end_the_stage(tmp_path):
     shaped = EvolutionSettings(**{**SETTINGS.__dict__, "target_fitness": 0.0, "shaping": (
         ShapingStage(from_generation=2, params={"duration": 0.6}),)})

@@ -342,6 +342,36 @@ def test_an_attempt_that_meets_its_fitness_but_fails_the_criterion_is_tried_agai
         assert store.champion(store.stages()[0]["id"], "checked") is None
 
 
+def test_success_before_stop_evolves_on_past_a_fitness_target_met_below_the_share(tmp_path):
+    import dataclasses
+
+    from esp.errors import InputError
+    from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
+
+    # As above, every generation meets the fitness target 0 and no champion passes the
+    # criterion's trials: the attempt runs its whole budget instead of ending at once.
+    strict = _forward_only(1.0)
+    skill = dataclasses.replace(strict.skills[0], success_before_stop=True, attempts=1)
+    syllabus = dataclasses.replace(strict, skills=(skill,))
+    p = RunPlan(syllabus=syllabus, overrides={**TINY, "generations": 3, "target_fitness": 0.0,
+                                              "validate_friction": 0.25})
+    assert run(tmp_path / "on", p).status == "finished"
+    with RunStore.open(tmp_path / "on", write=False) as store:
+        (stage,) = store.stages()
+        assert len(store.generations(stage["id"])) == 3
+        assert store.champion(stage["id"], "checked")[1].fitness < 1.0
+    doc = syllabus_to_dict(syllabus)
+    assert syllabus_from_dict(doc, "x.toml").skills[0].success_before_stop is True
+    assert "success_before_stop" not in syllabus_to_dict(strict)["skill"][0]
+    doc["skill"][0]["success_before_stop"] = 1
+    with pytest.raises(InputError, match=r"x\.toml.*success_before_stop.*true or false"):
+        syllabus_from_dict(doc, "x.toml")
+    doc["skill"][0]["success_before_stop"] = True
+    del doc["skill"][0]["target_success"]
+    with pytest.raises(InputError, match=r"x\.toml.*success_before_stop.*target_success"):
+        syllabus_from_dict(doc, "x.toml")
+
+
 def test_a_champion_passing_every_common_trial_ends_the_stage_below_its_fitness_target():
     from esp.method.attempts import passes_check
 

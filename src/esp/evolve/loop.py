@@ -88,7 +88,8 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
            evaluate_fn: EvaluateFn = evaluate, store: RunStore | None = None,
            stage: str = "evolve", variation: Variation | None = None,
            seeds: Sequence[dict] | None = None, stop_after: int | None = None,
-           on_generation: Callable[[GenerationRow], Any] | None = None) -> EvolutionResult:
+           on_generation: Callable[[GenerationRow], Any] | None = None,
+           accept: Callable[[dict], bool] | None = None) -> EvolutionResult:
     """Run (or continue) one stage of evolution.
 
     evaluate_fn: a picklable function (genome JSON, EvalRequest) -> Evaluation.
@@ -96,6 +97,8 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     stop_after: stop once this many generations are recorded (the stage stays open and
       `evolve` with the same arguments continues it).
     on_generation: called with each new generation's statistics (progress display).
+    accept: with it, reaching the fitness target ends the stage only if it also accepts
+      the generation's champion genome (an ESP skill's success_before_stop).
     """
     variation = (variation or Variation()).with_settings(settings)
     request_seed = eval_seed(settings.seed)
@@ -124,10 +127,21 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
                                                    evaluate_fn, history[-1].task_params)
         return checked[len(history) - 1]
 
+    accepted: dict[int, bool] = {}
+
     def target_met() -> bool:
         if not _reached(settings, history):
             return False
-        return not any(settings.variation) or validated()[1] >= settings.target_fitness
+        if any(settings.variation) and validated()[1] < settings.target_fitness:
+            return False
+        return accept is None or champion_accepted()
+
+    def champion_accepted() -> bool:
+        if len(history) - 1 not in accepted:
+            best = validated()[0] if any(settings.variation) else \
+                elite_indices([p.fitness for p in population], 1)[0]
+            accepted[len(history) - 1] = bool(accept(population[best].genome))
+        return accepted[len(history) - 1]
 
     def done(gen_count: int) -> bool:
         reached = target_met() or _stalled(settings, history)
@@ -181,8 +195,7 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
     finished = done(generation)
     best = elite_indices([p.fitness for p in population], 1)[0]
     champion = population[best]
-    reached = (finished and target_met()) if any(settings.variation) else \
-        _reached(settings, history)
+    reached = (finished and target_met()) if any(settings.variation) else target_met()
     if finished and any(settings.validation) and population:
         if store is not None and _finished_before(store, stage_id):
             _, row = store.champion(stage_id, "best")  # validated when the stage finished

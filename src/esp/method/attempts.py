@@ -41,6 +41,13 @@ shares of the common set followed it (0.2 for the two at 5, 0.60 to 0.71 for tho
 27 to 31). The winner is kept as the attempt's "fame" champion (its figure is the
 share, or the mean for a task with no criterion) and stands for the attempt from then
 on.
+
+A skill with `success_before_stop` does not let its fitness target end an attempt
+early unless the generation's champion also passes `target_success` of those same own
+draws: an attempt that meets its fitness target with a champion that fails the check
+evolves on rather than ending for the next attempt to start from nothing (seed 14's
+FORWARD met 0.8 in generation 25, the first of full-length trials, and walked 2 of 4
+held-out floors).
 """
 
 from __future__ import annotations
@@ -104,6 +111,34 @@ def fame_candidates(store: RunStore, stage_id: int, settings: EvolutionSettings,
     return out
 
 
+def own_draws_figures(genomes: Sequence[dict], settings: EvolutionSettings, executor,
+                      evaluate_fn: Callable[[dict, EvalRequest], Evaluation]
+                      ) -> tuple[list[float], list[float]]:
+    """(means, shares) of each genome on the attempt's own scenes and `choice_draws`
+    draws of its validation variation (`settings` the attempt's); a task without a
+    success criterion has its means for shares."""
+    requests = choice_requests(settings)  # the attempt's seed: its own draws
+    found = executor.map(partial(call_evaluate, evaluate_fn),
+                         [(g, r) for g in genomes for r in requests])
+    n = len(requests)
+    runs = [found[k * n:(k + 1) * n] for k in range(len(genomes))]
+    means = [statistics.fmean(score_of(r) for r in rs) for rs in runs]
+    shares = ([statistics.fmean(success_rate(settings.task, r) for r in rs) for rs in runs]
+              if settings.task in CRITERIA else means)
+    return means, shares
+
+
+def success_check(settings: EvolutionSettings, executor,
+                  evaluate_fn: Callable[[dict, EvalRequest], Evaluation],
+                  target_success: float) -> Callable[[dict], bool]:
+    """A skill's success_before_stop: whether a genome passes `target_success` of the
+    attempt's own draws (as its hall of fame measures them), for `evolve`'s accept."""
+    def accept(genome: dict) -> bool:
+        return own_draws_figures([genome], settings, executor, evaluate_fn)[1][0] \
+            >= target_success
+    return accept
+
+
 def fame_champion(store: RunStore, stage_id: int, settings: EvolutionSettings, executor,
                   evaluate_fn: Callable[[dict, EvalRequest], Evaluation],
                   generations: int) -> tuple[int, IndividualRow]:
@@ -113,14 +148,8 @@ def fame_champion(store: RunStore, stage_id: int, settings: EvolutionSettings, e
     if kept is not None:
         return kept
     candidates = fame_candidates(store, stage_id, settings, generations)
-    requests = choice_requests(settings)  # the attempt's seed: its own draws
-    found = executor.map(partial(call_evaluate, evaluate_fn),
-                         [(row.genome, r) for _, row in candidates for r in requests])
-    n = len(requests)
-    runs = [found[k * n:(k + 1) * n] for k in range(len(candidates))]
-    means = [statistics.fmean(score_of(r) for r in rs) for rs in runs]
-    shares = ([statistics.fmean(success_rate(settings.task, r) for r in rs) for rs in runs]
-              if settings.task in CRITERIA else means)
+    means, shares = own_draws_figures([row.genome for _, row in candidates], settings,
+                                      executor, evaluate_fn)
     k = max(range(len(candidates)), key=lambda k: (shares[k], means[k], -k))
     generation, row = candidates[k]
     store.set_champion(stage_id, "fame", generation, row.index, row.genome, shares[k])

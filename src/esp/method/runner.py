@@ -47,6 +47,7 @@ from esp.method.attempts import (
     common_set_figures,
     fame_champion,
     passes_check,
+    success_check,
 )
 from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
 from esp.method.encapsulate import copy_skill, encapsulate
@@ -299,7 +300,10 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                             store=store, stage=stage_name(skill.name, a),
                             variation=Variation(permissions=permissions(skill, syllabus)),
                             seeds=_stage_seeds(seed_doc, skill, syllabus),
-                            on_generation=on_generation)
+                            on_generation=on_generation,
+                            accept=success_check(settings, executor, evaluate_fn,
+                                                 skill.target_success)
+                            if skill.success_before_stop else None)
             results.append((a, result))
             stage_ids[a] = store.stage(stage_name(skill.name, a), settings_to_dict(settings))
             if skill.hall_of_fame and result.finished:

@@ -16,6 +16,8 @@ A syllabus is TOML (docs/method.md has the full format):
     attempts = 2                     # independent tries while the target is missed
     target_success = 0.8             # ... or while the champion passes fewer of the
                                      # common set's trials by the assessment's criterion
+    success_before_stop = false      # true: reaching the fitness target ends an attempt
+                                     # only once its champion passes target_success too
     hall_of_fame = 25                # the champion is the best by that criterion of the
                                      # last 25 generations' bests (esp.method.attempts)
     copies = ["FORWARD LOCOMOTION"]  # earlier skills half of generation 0 starts from,
@@ -44,7 +46,8 @@ from esp.tasks.registry import get_task, load_plugins
 
 _TOP_KEYS = {"name", "description", "defaults", "skill", "pandemonium"}
 _SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies",
-               "swapped_copies", "target_success", "hall_of_fame", "restart_on_takeover"}
+               "swapped_copies", "target_success", "hall_of_fame", "restart_on_takeover",
+               "success_before_stop"}
 _ALLOW_KEYS = ("muscles", "photoreceptors", "body")
 # Settings a skill may not set in `evolution`: they come from `task` and `params`, or
 # (workers, executor) never change results and belong to the command line.
@@ -77,6 +80,7 @@ class SkillSpec:
     target_success: float | None = None
     hall_of_fame: int | None = None
     restart_on_takeover: bool = False
+    success_before_stop: bool = False
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -134,6 +138,8 @@ def syllabus_to_dict(s: Syllabus) -> dict:
             out["hall_of_fame"] = k.hall_of_fame
         if k.restart_on_takeover:
             out["restart_on_takeover"] = True
+        if k.success_before_stop:
+            out["success_before_stop"] = True
         return out
 
     return {"name": s.name, "description": s.description, "defaults": dict(s.defaults),
@@ -286,6 +292,11 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     restart = raw.get("restart_on_takeover", False)
     if not isinstance(restart, bool):
         bad(f"{where}.restart_on_takeover", f"expected true or false, got {restart!r}")
+    before_stop = raw.get("success_before_stop", False)
+    if not isinstance(before_stop, bool):
+        bad(f"{where}.success_before_stop", f"expected true or false, got {before_stop!r}")
+    if before_stop and target_success is None:
+        bad(f"{where}.success_before_stop", "needs the skill's target_success")
     allow_raw = raw.get("allow", {})
     if not isinstance(allow_raw, Mapping):
         bad(f"{where}.allow", "expected a table (muscles, photoreceptors, body)")
@@ -303,7 +314,8 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
                      allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
                      copies=tuple(copies), swapped_copies=tuple(swapped),
                      target_success=None if target_success is None else float(target_success),
-                     hall_of_fame=fame, restart_on_takeover=restart)
+                     hall_of_fame=fame, restart_on_takeover=restart,
+                     success_before_stop=before_stop)
 
 
 def mirrored_uses(skill: SkillSpec, skills: Sequence[SkillSpec]) -> tuple[str, str] | None:
