@@ -43,11 +43,13 @@ share, or the mean for a task with no criterion) and stands for the attempt from
 on.
 
 A skill with `success_before_stop` does not let its fitness target end an attempt
-early unless the generation's champion also passes `target_success` of those same own
-draws: an attempt that meets its fitness target with a champion that fails the check
-evolves on rather than ending for the next attempt to start from nothing (seed 14's
-FORWARD met 0.8 in generation 25, the first of full-length trials, and walked 2 of 4
-held-out floors).
+early unless the generation's champion also passes `target_success` of the common set,
+the check's own trials: an attempt that meets its fitness target with a champion that
+would fail the check evolves on rather than ending for the next attempt to start from
+nothing (seed 14's FORWARD met 0.8 in generation 25, the first of full-length trials,
+and walked 2 of 4 held-out floors). On the attempt's own draws instead, seed 14's
+generation-31 champion passed 0.923 of them and 0.821 of the common set, so that
+attempt ended and failed its check all the same.
 """
 
 from __future__ import annotations
@@ -111,13 +113,13 @@ def fame_candidates(store: RunStore, stage_id: int, settings: EvolutionSettings,
     return out
 
 
-def own_draws_figures(genomes: Sequence[dict], settings: EvolutionSettings, executor,
-                      evaluate_fn: Callable[[dict, EvalRequest], Evaluation]
-                      ) -> tuple[list[float], list[float]]:
-    """(means, shares) of each genome on the attempt's own scenes and `choice_draws`
-    draws of its validation variation (`settings` the attempt's); a task without a
-    success criterion has its means for shares."""
-    requests = choice_requests(settings)  # the attempt's seed: its own draws
+def draws_figures(genomes: Sequence[dict], settings: EvolutionSettings, executor,
+                  evaluate_fn: Callable[[dict, EvalRequest], Evaluation]
+                  ) -> tuple[list[float], list[float]]:
+    """(means, shares) of each genome on choice_requests(settings): an attempt's own
+    draws with its own settings, the common set with those of attempt 0; a task without
+    a success criterion has its means for shares."""
+    requests = choice_requests(settings)
     found = executor.map(partial(call_evaluate, evaluate_fn),
                          [(g, r) for g in genomes for r in requests])
     n = len(requests)
@@ -128,13 +130,14 @@ def own_draws_figures(genomes: Sequence[dict], settings: EvolutionSettings, exec
     return means, shares
 
 
-def success_check(settings: EvolutionSettings, executor,
+def success_check(common: EvolutionSettings, executor,
                   evaluate_fn: Callable[[dict, EvalRequest], Evaluation],
                   target_success: float) -> Callable[[dict], bool]:
     """A skill's success_before_stop: whether a genome passes `target_success` of the
-    attempt's own draws (as its hall of fame measures them), for `evolve`'s accept."""
+    common set (`common` as for choice_requests), the set the attempt's check is made
+    on, for `evolve`'s accept."""
     def accept(genome: dict) -> bool:
-        return own_draws_figures([genome], settings, executor, evaluate_fn)[1][0] \
+        return draws_figures([genome], common, executor, evaluate_fn)[1][0] \
             >= target_success
     return accept
 
@@ -148,8 +151,9 @@ def fame_champion(store: RunStore, stage_id: int, settings: EvolutionSettings, e
     if kept is not None:
         return kept
     candidates = fame_candidates(store, stage_id, settings, generations)
-    means, shares = own_draws_figures([row.genome for _, row in candidates], settings,
-                                      executor, evaluate_fn)
+    # the attempt's seed: its own draws
+    means, shares = draws_figures([row.genome for _, row in candidates], settings,
+                                  executor, evaluate_fn)
     k = max(range(len(candidates)), key=lambda k: (shares[k], means[k], -k))
     generation, row = candidates[k]
     store.set_champion(stage_id, "fame", generation, row.index, row.genome, shares[k])

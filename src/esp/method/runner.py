@@ -301,7 +301,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                             variation=Variation(permissions=permissions(skill, syllabus)),
                             seeds=_stage_seeds(seed_doc, skill, syllabus),
                             on_generation=on_generation,
-                            accept=success_check(settings, executor, evaluate_fn,
+                            accept=success_check(common, executor, evaluate_fn,
                                                  skill.target_success)
                             if skill.success_before_stop else None)
             results.append((a, result))
