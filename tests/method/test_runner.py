@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
@@ -370,6 +371,32 @@ def test_success_before_stop_evolves_on_past_a_fitness_target_met_below_the_shar
     del doc["skill"][0]["target_success"]
     with pytest.raises(InputError, match=r"x\.toml.*success_before_stop.*target_success"):
         syllabus_from_dict(doc, "x.toml")
+
+
+def test_an_attempt_success_before_stop_ended_keeps_the_champion_it_accepted(tmp_path):
+    import dataclasses
+
+    # zoo/forward.json walks over a body length per second on most floors, so a champion
+    # of generation 0 (it and its mutants) passes half of the common set's trials.
+    zoo = Path(__file__).resolve().parents[2] / "zoo"
+    start = json.loads((zoo / "forward.json").read_text())
+    strict = _forward_only(0.5)
+    skill = dataclasses.replace(strict.skills[0], success_before_stop=True, attempts=1,
+                                hall_of_fame=3)
+    p = RunPlan(syllabus=dataclasses.replace(strict, skills=(skill,)), start=start,
+                overrides={**TINY, "generations": 4, "target_fitness": 0.0,
+                           "validate_friction": 0.25,
+                           "task_params": {"duration": 3.0, "settle": 0.5}})
+    assert run(tmp_path / "kept", p).status == "finished"
+    with RunStore.open(tmp_path / "kept", write=False) as store:
+        (stage,) = store.stages()
+        sid = stage["id"]
+        assert len(store.generations(sid)) == 1  # accepted in generation 0
+        assert store.champion(sid, "fame") is None
+        best, picked = store.champion(sid, "best")[1], store.champion(sid, "picked")[1]
+        checked = store.champion(sid, "checked")[1]
+    assert picked.genome == best.genome and checked.genome == best.genome
+    assert checked.fitness >= 0.5
 
 
 def test_a_champion_passing_every_common_trial_ends_the_stage_below_its_fitness_target():

@@ -47,9 +47,10 @@ early unless the generation's champion also passes `target_success` of the commo
 the check's own trials: an attempt that meets its fitness target with a champion that
 would fail the check evolves on rather than ending for the next attempt to start from
 nothing (seed 14's FORWARD met 0.8 in generation 25, the first of full-length trials,
-and walked 2 of 4 held-out floors). On the attempt's own draws instead, seed 14's
-generation-31 champion passed 0.923 of them and 0.821 of the common set, so that
-attempt ended and failed its check all the same.
+and walked 2 of 4 held-out floors). An attempt so ended keeps the champion it accepted,
+not a hall-of-fame pick made on other draws (seed 14's: 0.897 of the common set). On
+the attempt's own draws instead, seed 14's generation-31 champion passed 0.923 of them
+and 0.821 of the common set, so that attempt ended and failed its check all the same.
 """
 
 from __future__ import annotations

@@ -306,7 +306,11 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                             if skill.success_before_stop else None)
             results.append((a, result))
             stage_ids[a] = store.stage(stage_name(skill.name, a), settings_to_dict(settings))
-            if skill.hall_of_fame and result.finished:
+            # An attempt success_before_stop ended keeps the champion it accepted: that
+            # one has passed the check's trials already, where a pick from its hall of
+            # fame, made on other draws, need not (seed 14: 0.897 against 0.9).
+            accepted = skill.success_before_stop and result.reached_target
+            if skill.hall_of_fame and result.finished and not accepted:
                 fame_champion(store, stage_ids[a], settings, executor, evaluate_fn,
                               skill.hall_of_fame)
             if settings.target_fitness is None or passes_check(
