@@ -102,6 +102,16 @@ def test_a_target_met_ends_the_stage_only_once_accept_takes_its_champion(tmp_pat
     assert seen[-1] == bests[0] == result.champion.genome
     refused = run_into(tmp_path / "never", SerialExecutor(), easy, accept=lambda g: False)
     assert len(refused.history) == SETTINGS.generations and not refused.reached_target
+    # with validation, the champion judged is the validated pick the stage ends with
+    # (run seed 3: generation 0's fittest is not its validated pick)
+    checked = EvolutionSettings(**{**easy.__dict__, "validate_friction": 0.25, "seed": 3,
+                                   "task_params": {"duration": 1.0, "step": 0.0005}})
+    judged = []
+    validated = run_into(tmp_path / "validated", SerialExecutor(), checked,
+                         accept=lambda g: judged.append(g) or True)
+    assert len(validated.history) == 1 and judged == [validated.champion.genome]
+    fittest = max(validated.population, key=lambda i: i.fitness)
+    assert fittest.genome != validated.champion.genome
 
 
 def test_a_target_met_while_shaping_eases_the_task_does_not_end_the_stage(tmp_path):

@@ -137,9 +137,10 @@ def evolve(settings: EvolutionSettings, *, executor: Executor,
         return accept is None or champion_accepted()
 
     def champion_accepted() -> bool:
+        # the champion the stage would end with: with validation, the validated pick
         if len(history) - 1 not in accepted:
-            best = validated()[0] if any(settings.variation) else \
-                elite_indices([p.fitness for p in population], 1)[0]
+            best = validated()[0] if any(settings.variation) or any(settings.validation) \
+                else elite_indices([p.fitness for p in population], 1)[0]
             accepted[len(history) - 1] = bool(accept(population[best].genome))
         return accepted[len(history) - 1]
 
