@@ -174,13 +174,10 @@ def common_set_figures(store: RunStore, stage_id: int, settings: EvolutionSettin
     if compared is not None and (checked is not None or not need_success or not criterion):
         return compared[1].fitness, checked[1].fitness if checked is not None else None
     generation, best = attempt_champion(store, stage_id)
-    found = executor.map(partial(call_evaluate, evaluate_fn),
-                         [(best.genome, r) for r in choice_requests(settings)])
-    mean = statistics.fmean(score_of(r) for r in found)
+    (mean,), (share,) = draws_figures([best.genome], settings, executor, evaluate_fn)
     store.set_champion(stage_id, "compared", generation, best.index, best.genome, mean)
     if criterion is None:
         return mean, None
-    share = statistics.fmean(success_rate(settings.task, r) for r in found)
     store.set_champion(stage_id, "checked", generation, best.index, best.genome, share)
     return mean, share
 
