@@ -252,3 +252,30 @@ def test_collect_refuses_a_run_that_has_not_finished(tmp_path, capsys):
     assert main(["collect", str(out), "--out", str(tmp_path / "zoo")]) == 2
     assert "final.json" in capsys.readouterr().err
     assert not (tmp_path / "zoo").exists()
+
+
+def test_collect_so_far_writes_the_stages_a_paused_run_has_learned(tmp_path, capsys):
+    run = tmp_path / "run"
+    assert main(["evolve", "--syllabus", "turns", "--out", str(run), *TINY,
+                 "--pick", "ask"]) == 0
+    zoo = tmp_path / "zoo"
+    # nothing learned yet: refused, nothing written
+    assert main(["collect", str(run), "--out", str(zoo), "--so-far"]) == 2
+    assert "'FORWARD LOCOMOTION' has no encapsulated champion" in capsys.readouterr().err
+    assert not zoo.exists()
+    assert main(["pick", str(run), "--stage", "FORWARD LOCOMOTION", "--candidate", "1"]) == 0
+    assert main(["resume", str(run)]) == 0  # it learns FORWARD, then waits in LEFT TURN
+    assert main(["collect", str(run), "--out", str(zoo), "--so-far"]) == 0
+    assert sorted(p.name for p in zoo.iterdir()) == [
+        "01-forward-locomotion.json", "README.md", "assess.json", "final.json"]
+    assert (zoo / "final.json").read_text() == (zoo / "01-forward-locomotion.json").read_text()
+    report = json.loads((zoo / "assess.json").read_text())
+    assert report["so_far"] == {"learned": 1, "skills": 3}
+    assert [s["skill"] for s in report["final"]["skills"]] == ["FORWARD LOCOMOTION"]
+    assert "the first 1 of its 3 skills" in (zoo / "README.md").read_text()
+    # the line goes on from it in another run: FORWARD LOCOMOTION is taken as learned
+    assert main(["evolve", "--syllabus", "turns", "--start", str(zoo / "final.json"),
+                 "--out", str(tmp_path / "on"), *TINY]) == 0
+    final = json.loads((tmp_path / "on" / "final.json").read_text())
+    assert [k["name"] for k in final["skills"]] == ["FORWARD LOCOMOTION", "LEFT TURN",
+                                                    "RIGHT TURN"]

@@ -109,7 +109,8 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
     p.add_argument("--plugin", action="append", default=[], metavar="MODULE")
     handlers["assess"] = cmd_assess
     p = sub.add_parser("collect", help="write a finished syllabus run's stage champions, "
-                       "final creature and assessment to a folder (for zoo/)")
+                       "final creature and assessment to a folder (for zoo/; --so-far: "
+                       "those learned so far)")
     p.add_argument("run", type=Path, help="a finished syllabus run (with --rescore: a "
                    "folder `esp collect` wrote)")
     p.add_argument("--out", type=Path, help="folder to write")
@@ -123,6 +124,8 @@ def add_commands(sub, handlers: dict[str, Any]) -> None:
                    "on the sweep (esp assess --sweep)")
     p.add_argument("--workers", type=int, default=1,
                    help="assess the final creature's skills this many at once")
+    p.add_argument("--so-far", action="store_true", help="a run that has not finished: "
+                   "the stages learned so far, final.json the last of them")
     handlers["collect"] = cmd_collect
 
     p = sub.add_parser("forget", help="write the creature as it was before it learned a "
@@ -423,7 +426,7 @@ def cmd_collect(args: argparse.Namespace) -> int:
 
     with make_executor(args.workers) as executor:
         report = collect(args.run, args.out, seed=args.seed, earlier=args.earlier,
-                         sweep=args.sweep, executor=executor)
+                         sweep=args.sweep, executor=executor, so_far=args.so_far)
     print(f"{len(report['stages'])} stage champions, final.json, assess.json and README.md "
           f"written to {args.out}")
     return 0

@@ -11,6 +11,11 @@ A skill the run's start creature already had (`esp evolve --start`) has no attem
 champion is the start creature, unless `--earlier DIR` names the folder `esp collect`
 wrote for the run that creature came from: then those stages are that run's, champion,
 attempts and all (the start creature must be one of DIR's files, so the lineage holds).
+`--so-far` collects a run that has not finished, paused or still running: the stages
+learned so far, in syllabus order up to the first without an encapsulated champion,
+final.json the last of them, so a line can go on elsewhere from it (`esp evolve
+--start DIR/final.json`, with the same seed and syllabus: the same stage seeds) and a
+machine lost mid-run loses only the stage it was in.
 Small files only: no database, no traces. A champion's own skill and the same skill in
 the final creature behave identically (later skills are silent with their sigma nodes
 at 0), so the per-stage rows and the final table agree; both are written so each file
@@ -40,9 +45,11 @@ from esp.method.runner import (
 from esp.store.db import RunStore
 
 
-def stage_records(store: RunStore, plan) -> list[dict]:
+def stage_records(store: RunStore, plan, so_far: bool = False) -> list[dict]:
     """Per skill: the attempts run, the generations of each, the training best, the
-    encapsulated champion (genome and fitness with its sigma at 1)."""
+    encapsulated champion (genome and fitness with its sigma at 1). With `so_far`, the
+    skills up to the first with no encapsulated champion yet (RunError if none has
+    one)."""
     rows = {s["name"]: s["id"] for s in store.stages()}
     given = known_skills(plan)
     out = []
@@ -62,6 +69,8 @@ def stage_records(store: RunStore, plan) -> list[dict]:
                              "attempt": a})
         chosen = next((a for a in attempts if store.champion(a["id"], "encapsulated")),
                       None)
+        if chosen is None and so_far and out:
+            break
         if chosen is None:
             raise RunError(f"{store.folder}: stage {skill.name!r} has no encapsulated "
                            "champion yet (esp resume the run first)")
@@ -205,14 +214,15 @@ def earlier_stages(records: list[dict], plan, earlier: Path) -> list[dict]:
 
 
 def collect(folder: Path, out: Path, seed: int = 1, earlier: Path | None = None,
-            sweep: bool = False, executor=None) -> dict:
+            sweep: bool = False, executor=None, so_far: bool = False) -> dict:
     """Write the zoo entry of a finished syllabus run (module docstring); returns the
     report written to assess.json. With `sweep` the final creature is also assessed on
     the sweep (esp.method.assess.sweep_scenarios), reported as `sweep`; `executor`
-    spreads the final creature's skills over workers."""
-    plan = finished_plan(folder)
+    spreads the final creature's skills over workers; with `so_far` the run need not
+    have finished (its stages learned so far, reported as `so_far`)."""
+    plan = run_plan(folder) if so_far else finished_plan(folder)
     with RunStore.open(folder, write=False) as store:
-        records = stage_records(store, plan)
+        records = stage_records(store, plan, so_far)
     if earlier is not None:
         records = earlier_stages(records, plan, earlier)
     known = {r["skill"]: (r["task"], r["params"]) for r in records}
@@ -234,6 +244,8 @@ def collect(folder: Path, out: Path, seed: int = 1, earlier: Path | None = None,
         report["sweep"] = assess(final, known, seed=seed, sweep=True, executor=executor)
     if earlier is not None:
         report["earlier"] = str(earlier)
+    if so_far:
+        report["so_far"] = {"learned": len(records), "skills": len(plan.syllabus.skills)}
     (out / "assess.json").write_text(json.dumps(report, indent=1, allow_nan=False))
     (out / "README.md").write_text(readme(report))
     return report
@@ -275,9 +287,14 @@ def readme(report: dict) -> str:
     lines = [f"# {report['plan']['syllabus']} run {report['run']}", "",
              f"Settings over the syllabus: {json.dumps(report['plan']['overrides'])}; "
              f"evaluation time {seconds / 60:.1f} minutes (sum of generation wall times). "
-             f"Assessment seed {report['seed']}.", "",
-             "| stage | skill | attempts (generations) | training best | encapsulated | "
-             "target | held-out success | mean score |", "|---|---|---|---|---|---|---|---|"]
+             f"Assessment seed {report['seed']}.", ""]
+    if report.get("so_far"):
+        done = report["so_far"]
+        lines += [f"Collected before the run finished (`esp collect --so-far`): the first "
+                  f"{done['learned']} of its {done['skills']} skills; final.json is the "
+                  "last of them, to go on from with `esp evolve --start`.", ""]
+    lines += ["| stage | skill | attempts (generations) | training best | encapsulated | "
+              "target | held-out success | mean score |", "|---|---|---|---|---|---|---|---|"]
     for n, s in enumerate(report["stages"], 1):
         a = s["assessment"]
         runs = " + ".join(str(x["generations"]) for x in s["attempts"]) or "start"
