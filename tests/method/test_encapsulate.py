@@ -222,6 +222,29 @@ def test_a_stage_never_wires_into_the_sigma_node_of_a_skill_it_does_not_use():
     assert fed, "new nodes still reach the muscles through their sigma nodes"
 
 
+def test_a_stage_kept_off_the_muscle_sigma_nodes_acts_only_through_the_skills_it_uses():
+    # FIGHT OR FLIGHT in the paper syllabus: it chooses between ATTACK and RETREAT, so its
+    # wires join their sigma nodes (and its own nodes), never a muscle's; the muscles'
+    # wires are those of the skills, as when each runs alone.
+    g = encapsulate(encapsulate(mc.with_muscles(3), "A"), "B")
+    sigma = {k.name: k.sigma for k in g.skills}
+    muscle_sigmas = g.muscle_sigma_ids()
+    assert muscle_sigmas and not muscle_sigmas & set(sigma.values())
+    rates = MutationRates(parameter=0.0, flip=0.0, add_node=1.0, add_wire=1.0, rewire=1.0)
+    fed = {}
+    for kept_off in (False, True):
+        perms = Permissions(body=False, muscles=False, photoreceptors=False,
+                            uses=("A", "B"), muscle_sigmas=not kept_off)
+        rng, child = np.random.default_rng(2), g
+        for _ in range(200):
+            child = mutate(child, rng, rates, perms)
+        by = {n.id: n for n in child.brain}
+        fed[kept_off] = {s for s in muscle_sigmas if by[s].inputs != g.node(s).inputs}
+        assert len(by[sigma["A"]].inputs) > 0 and len(by[sigma["B"]].inputs) > 0
+    assert fed[False], "open, the muscle sigma nodes gain new wires"
+    assert fed[True] == set()
+
+
 def test_a_new_photoreceptor_in_a_stage_that_uses_skills_arrives_wired_to_one():
     g = encapsulate(encapsulate(mc.with_muscles(3), "A"), "B")
     sigma = {k.name: k.sigma for k in g.skills}
@@ -392,7 +415,6 @@ def test_a_fresh_network_drives_every_muscle_through_its_sigma_with_every_skill_
 
     from esp.genome.codec import load_genome
     from esp.genome.random import random_skill_network
-    from esp.method.encapsulate import muscle_sigma_ids
 
     turns = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "turns.json")
     fresh = random_skill_network(np.random.default_rng(3), turns)
@@ -403,7 +425,7 @@ def test_a_fresh_network_drives_every_muscle_through_its_sigma_with_every_skill_
     old = {n.id: n for n in turns.brain}
     new_ids = {n.id for n in fresh.brain} - set(old)
     assert new_ids and not any(n.locked for n in fresh.brain if n.id in new_ids)
-    sigmas = muscle_sigma_ids(turns)
+    sigmas = turns.muscle_sigma_ids()
     for n in fresh.brain:
         if n.id in new_ids:
             continue

@@ -74,6 +74,11 @@ def test_text_and_svg_show_order_dependencies_and_pandemonium(tmp_path):
      "skill 'R'.attempts", ">= 1"),
     (('task = "right_turn"', 'task = "right_turn"\nallow = { body = true }'),
      "skill 'R'.allow.body", "only the first skill"),
+    (('task = "right_turn"\nuses = ["F"]',
+      'task = "right_turn"\nallow = { muscle_sigmas = false }'),
+     "skill 'R'.allow.muscle_sigmas", "no way to act"),
+    (('task = "right_turn"', 'task = "right_turn"\nallow = { muscle_sigmas = "no" }'),
+     "skill 'R'.allow.muscle_sigmas", "true or false"),
     (('name = "demo"', 'name = "demo"\nsteps = 3'), "steps", "unknown key"),
     (('task = "right_turn"', 'task = "right_turn"\ncopies = ["R"]'),
      "skill 'R'.copies", "not a skill learned before it"),
@@ -111,3 +116,17 @@ def test_copies_name_earlier_skills_and_survive_the_round_trip(tmp_path):
 def test_a_missing_file_lists_the_built_in_syllabi(tmp_path):
     with pytest.raises(InputError, match="built-in syllabi: .*turns"):
         load_syllabus(tmp_path / "nope.toml")
+
+
+def test_the_paper_fight_or_flight_acts_only_through_attack_and_retreat():
+    from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
+
+    s = load_syllabus("paper")
+    kept_off = [k.name for k in s.skills if not k.allow.muscle_sigmas]
+    assert kept_off == ["FIGHT OR FLIGHT"]
+    assert syllabus_from_dict(syllabus_to_dict(s), "again").skills == s.skills
+    # a run saved before the key existed reads it as open
+    saved = syllabus_to_dict(s)
+    for skill in saved["skill"]:
+        skill["allow"].pop("muscle_sigmas")
+    assert all(k.allow.muscle_sigmas for k in syllabus_from_dict(saved, "old").skills)

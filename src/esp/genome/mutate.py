@@ -82,6 +82,9 @@ class Permissions:
     # Two used skills that are mirror images (LEFT TURN, RIGHT TURN in TURN TO LIGHT):
     # new eyes come in mirrored pairs, one wired into each.
     mirrored: tuple[str, str] | None = None
+    # False: no new wire joins a muscle sigma node, so the stage acts only through the
+    # skills it uses, and runs them exactly as they run alone (_wire_targets).
+    muscle_sigmas: bool = True
 
 
 def locked_parts(g: Genome) -> dict[tuple[str, int], object]:
@@ -260,8 +263,14 @@ def _unused_sigmas(g: Genome, perms: Permissions) -> set[int]:
 
 
 def _wire_targets(g: Genome, perms: Permissions, candidates: list) -> list:
-    """`candidates` without the sigma nodes of skills the stage does not use."""
+    """`candidates` without the sigma nodes of skills the stage does not use, nor, where
+    the stage may not reach them, the muscle sigma nodes: zoo/seed8-ff's FIGHT OR FLIGHT
+    fed two of them, which changed the ATTACK it switched on enough to miss a disc that
+    ATTACK alone strikes (18 of 24 held-out; with those two wires cut, 19, its ATTACK's
+    own; docs/results.md)."""
     closed = _unused_sigmas(g, perms)
+    if not perms.muscle_sigmas:
+        closed |= g.muscle_sigma_ids()
     return [n for n in candidates if n.id not in closed] if closed else candidates
 
 

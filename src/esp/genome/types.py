@@ -189,6 +189,13 @@ class Genome:
                 return n
         raise KeyError(f"no brain node with id {node_id}")
 
+    def muscle_sigma_ids(self) -> set[int]:
+        """Sigma nodes that stand in front of a muscle effector (esp.method.encapsulate):
+        every skill reaches the muscle through its own."""
+        sigmas = {n.id for n in self.brain if n.type == "sigma"}
+        return {n.inputs[0] for n in self.brain
+                if n.type == "muscle" and n.inputs and n.inputs[0] in sigmas}
+
     def next_id(self) -> int:
         """One more than the largest id used by any element (ids are unique genome-wide)."""
         ids = [0]

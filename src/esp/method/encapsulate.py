@@ -63,13 +63,6 @@ def gate_ids(genome: Genome) -> set[int]:
     return out
 
 
-def muscle_sigma_ids(genome: Genome) -> set[int]:
-    """Sigma nodes that stand in front of a muscle effector."""
-    sigmas = {n.id for n in genome.brain if n.type == "sigma"}
-    return {n.inputs[0] for n in genome.brain
-            if n.type == "muscle" and n.inputs and n.inputs[0] in sigmas}
-
-
 def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
                 lock_body: bool = True, restart_on_takeover: bool = False) -> Genome:
     """The genome with the skill just learned encapsulated as `name` (module docstring);
@@ -78,7 +71,7 @@ def encapsulate(genome: Genome, name: str, groups: Sequence[Sequence[str]] = (),
         raise InputError("<genome>", "skills", f"a skill named {name!r} is already learned")
     owned = skill_node_ids(genome)
     old_gates = gate_ids(genome)
-    fronted = muscle_sigma_ids(genome)
+    fronted = genome.muscle_sigma_ids()
     next_id = genome.next_id()
     sigma = BrainNode(id=next_id, type="sigma")
     next_id += 1

@@ -24,7 +24,6 @@ from dataclasses import replace
 
 from esp.errors import InputError
 from esp.genome.types import Genome
-from esp.method.encapsulate import muscle_sigma_ids
 
 
 def forget(genome: Genome, skill: str, source: str = "<genome>",
@@ -62,5 +61,5 @@ def forget(genome: Genome, skill: str, source: str = "<genome>",
 def _last_id_before(genome: Genome, index: int) -> int:
     """The largest id the creature had when skill number `index` began to be learned."""
     previous, forgotten = genome.skills[index - 1], genome.skills[index]
-    fronts = [i for i in muscle_sigma_ids(genome) if previous.sigma < i < forgotten.sigma]
+    fronts = [i for i in genome.muscle_sigma_ids() if previous.sigma < i < forgotten.sigma]
     return max([previous.sigma, *previous.nodes, *fronts])

@@ -118,7 +118,7 @@ def permissions(skill: SkillSpec, syllabus: Syllabus) -> Permissions:
     mirrored = mirrored_uses(skill, syllabus.skills)
     return Permissions(body=skill.allow.body, muscles=skill.allow.muscles,
                        photoreceptors=skill.allow.photoreceptors, uses=tuple(skill.uses),
-                       mirrored=mirrored)
+                       mirrored=mirrored, muscle_sigmas=skill.allow.muscle_sigmas)
 
 
 def _rivals(syllabus: Syllabus, name: str) -> tuple[str, ...] | None:

@@ -48,7 +48,7 @@ _TOP_KEYS = {"name", "description", "defaults", "skill", "pandemonium"}
 _SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies",
                "swapped_copies", "target_success", "hall_of_fame", "restart_on_takeover",
                "success_before_stop"}
-_ALLOW_KEYS = ("muscles", "photoreceptors", "body")
+_ALLOW_KEYS = ("muscles", "photoreceptors", "body", "muscle_sigmas")
 # Settings a skill may not set in `evolution`: they come from `task` and `params`, or
 # (workers, executor) never change results and belong to the command line.
 _NOT_EVOLUTION = {"task", "task_params", "workers", "executor", "address"}
@@ -57,11 +57,14 @@ _NOT_EVOLUTION = {"task", "task_params", "workers", "executor", "address"}
 @dataclass(frozen=True, kw_only=True)
 class Allow:
     """What evolution may add or change in a stage besides brain nodes (which it always
-    may). body: segments and joints (first skill only: they are locked after it)."""
+    may). body: segments and joints (first skill only: they are locked after it).
+    muscle_sigmas: new wires may join the muscle sigma nodes (act on the muscles
+    directly); false: only through the skills the stage uses."""
 
     muscles: bool = False
     photoreceptors: bool = False
     body: bool = False
+    muscle_sigmas: bool = True
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -299,8 +302,8 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
         bad(f"{where}.success_before_stop", "needs the skill's target_success")
     allow_raw = raw.get("allow", {})
     if not isinstance(allow_raw, Mapping):
-        bad(f"{where}.allow", "expected a table (muscles, photoreceptors, body)")
-    values = {"muscles": first, "photoreceptors": False, "body": first}
+        bad(f"{where}.allow", f"expected a table ({', '.join(_ALLOW_KEYS)})")
+    values = {"muscles": first, "photoreceptors": False, "body": first, "muscle_sigmas": True}
     for key, value in allow_raw.items():
         if key not in _ALLOW_KEYS:
             bad(f"{where}.allow.{key}", f"unknown key (known: {', '.join(_ALLOW_KEYS)})")
@@ -310,6 +313,9 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     if values["body"] and not first:
         bad(f"{where}.allow.body", "only the first skill may change the body: segments and "
             "joints are locked once it is encapsulated (section 3.2)")
+    if not values["muscle_sigmas"] and not uses and not values["muscles"]:
+        bad(f"{where}.allow.muscle_sigmas", "false leaves the skill no way to act: it uses "
+            "no skill and may add no muscle")
     return SkillSpec(name=name, task=task, params=dict(params), uses=tuple(uses),
                      allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
                      copies=tuple(copies), swapped_copies=tuple(swapped),
