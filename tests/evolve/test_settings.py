@@ -110,3 +110,15 @@ def test_overrides_win_over_file_values(tmp_path):
 def test_defaults_are_valid():
     s = EvolutionSettings()
     assert settings_from_dict(settings_to_dict(s)) == s
+
+
+def test_validation_is_the_stage_variation_widened_by_the_validate_settings():
+    varied = EvolutionSettings(vary_angle=36.0, vary_distance=0.3, vary_friction=0.1)
+    assert varied.validation == (36.0, 0.3, 0.0, 0.1)
+    # a check that asks for lights farther than training carries them (MOVE TO LIGHT)
+    wider = EvolutionSettings(vary_angle=36.0, vary_distance=0.3, validate_distance=0.45,
+                              validate_angle=10.0, validate_friction=0.25)
+    assert wider.validation == (36.0, 0.45, 0.0, 0.25)
+    fixed = EvolutionSettings(validate_angle=30.0, validate_distance=0.2)
+    assert fixed.validation == (30.0, 0.2, 0.0, 0.0)
+    assert not any(EvolutionSettings().validation)

@@ -124,11 +124,12 @@ class EvolutionSettings:
     validate_angle: float = _opt(
         0.0, "degrees: a stage whose scenes are not varied picks its champion the way a "
         "varied stage does, of the last generation's five best the best mean over the "
-        "task's own scenes and two draws turned by up to this (esp.evolve.loop._validated)",
-        cli=True)
+        "task's own scenes and two draws turned by up to this (esp.evolve.loop._validated); "
+        "a varied stage's draws turn by the larger of this and vary_angle", cli=True)
     validate_distance: float = _opt(
-        0.0, "with validate_angle: the validation draws also carry lights and targets by "
-        "a factor from [1 - this, 1 + this]", cli=True)
+        0.0, "the validation draws also carry lights and targets by a factor from "
+        "[1 - this, 1 + this] (a varied stage's: the larger of this and vary_distance)",
+        cli=True)
     validate_friction: float = _opt(
         0.0, "the validation draws (the champion pick and which attempt goes on) also "
         "multiply each floor's friction by a factor (1 + this)^u, u drawn from [-1, 1]; "
@@ -181,13 +182,15 @@ class EvolutionSettings:
     @property
     def validation(self) -> tuple[float, float, float, float]:
         """The variation a finished stage's champion is picked on: the stage's own when
-        it is varied, else (validate_angle, validate_distance, 0, 0), its floors' friction
-        varied by at least validate_friction; zeros: no pick, the last generation's best
-        is the champion."""
+        it is varied, else (validate_angle, validate_distance, 0, 0); its lights and
+        targets turned and carried by at least validate_angle and validate_distance, its
+        floors' friction varied by at least validate_friction (a check wider than
+        training: MOVE TO LIGHT's lights 1.4 times as far); zeros: no pick, the last
+        generation's best is the champion."""
         angle, distance, lead_in, friction = (
-            self.variation if any(self.variation)
-            else (self.validate_angle, self.validate_distance, 0.0, 0.0))
-        return (angle, distance, lead_in, max(friction, self.validate_friction))
+            self.variation if any(self.variation) else (0.0, 0.0, 0.0, 0.0))
+        return (max(angle, self.validate_angle), max(distance, self.validate_distance),
+                lead_in, max(friction, self.validate_friction))
 
 
 def option_fields() -> list:
