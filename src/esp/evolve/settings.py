@@ -185,8 +185,8 @@ class EvolutionSettings:
         it is varied, else (validate_angle, validate_distance, 0, 0); its lights and
         targets turned and carried by at least validate_angle and validate_distance, its
         floors' friction varied by at least validate_friction (a check wider than
-        training: MOVE TO LIGHT's lights 1.4 times as far); zeros: no pick, the last
-        generation's best is the champion."""
+        training, as held-out scenes are: MOVE TO LIGHT's held-out lights lie 1.4 times
+        as far); zeros: no pick, the last generation's best is the champion."""
         angle, distance, lead_in, friction = (
             self.variation if any(self.variation) else (0.0, 0.0, 0.0, 0.0))
         return (max(angle, self.validate_angle), max(distance, self.validate_distance),
