@@ -536,3 +536,116 @@ def test_restart_on_takeover_is_a_syllabus_flag_kept_with_the_learned_skill():
     bad["skills"][-1]["restart_on_takeover"] = 1
     with pytest.raises(InputError, match=r"skills\[0\]\.restart_on_takeover"):
         genome_from_dict(bad, "g.json")
+
+
+def _chooser(uses, **skill):
+    """zoo/turns.json's syllabus with a fourth skill that only chooses between `uses`."""
+    from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
+
+    doc = syllabus_to_dict(load_syllabus("turns"))
+    doc["skill"].append({"name": "CHOOSE", "task": "left_turn", "uses": list(uses),
+                         "target_success": 1.0, "success_before_stop": True,
+                         "ceiling_check": True, "attempts": 2,
+                         "allow": {"muscles": False, "muscle_sigmas": False}, **skill})
+    return syllabus_from_dict(doc, "choose.toml")
+
+
+def _turns_start():
+    zoo = Path(__file__).resolve().parents[2] / "zoo"
+    return json.loads((zoo / "turns.json").read_text())
+
+
+CHOOSE = {**TINY, "generations": 3, "target_fitness": 0.0, "validate_friction": 0.25,
+          "task_params": {"duration": 6.0, "settle": 0.2}}
+
+
+def test_ceiling_check_asks_no_more_than_the_used_skills_pass_alone(tmp_path):
+    from esp.method.assess import CRITERIA
+    from esp.method.control import evaluate_driven
+    from esp.method.runner import stage_target_success
+
+    # Within 6 s zoo/turns.json's LEFT TURN makes a quarter turn on some of the common
+    # set's floors, its FORWARD LOCOMOTION on none: asking all of them would be asking
+    # more than any choice between the two can do.
+    p = RunPlan(syllabus=_chooser(["FORWARD LOCOMOTION", "LEFT TURN"]), start=_turns_start(),
+                overrides=CHOOSE)
+    assert run(tmp_path / "run", p).status == "finished"
+    start = load_genome(Path(__file__).resolve().parents[2] / "zoo" / "turns.json")
+    test = CRITERIA["left_turn"].test
+    shares = []
+    for request in choice_requests(stage_settings(p, 3, 0)):
+        scenes = [[test(i) for i in evaluate_driven(start, request, {u: 1.0})
+                   .details["scenarios"]] for u in ("FORWARD LOCOMOTION", "LEFT TURN")]
+        shares.append(sum(any(s) for s in zip(*scenes, strict=True)) / len(scenes[0]))
+    expected = sum(shares) / len(shares)
+    assert 0.0 < expected < 1.0
+    with RunStore.open(tmp_path / "run", write=True) as store:
+        ids = {s["name"]: s["id"] for s in store.stages()}
+        ceiling = store.champion(ids["CHOOSE"], "ceiling")[1]
+        assert ceiling.fitness == pytest.approx(expected, abs=1e-12)
+        assert ceiling.genome == p.start
+        checked = store.champion(ids["CHOOSE"], "checked")[1].fitness
+        # the second attempt ran exactly when the first's champion fell short of it
+        assert ("CHOOSE (attempt 2)" in ids) == (checked < ceiling.fitness)
+        # measured once: a resumed run reads the figure back
+        store.set_champion(ids["CHOOSE"], "ceiling", 0, -1, p.start, 0.125)
+        assert stage_target_success(store, p, 3, p.start, SerialExecutor()) == 0.125
+
+
+def test_a_chooser_whose_skills_pass_nothing_alone_is_accepted_at_once(tmp_path):
+    # FORWARD LOCOMOTION alone never turns: its ceiling is 0, so the first champion meets
+    # the check, where target_success 1.0 alone would evolve all 3 generations, twice.
+    p = RunPlan(syllabus=_chooser(["FORWARD LOCOMOTION"]), start=_turns_start(),
+                overrides=CHOOSE)
+    assert run(tmp_path / "run", p).status == "finished"
+    with RunStore.open(tmp_path / "run", write=False) as store:
+        (stage,) = [s for s in store.stages() if s["name"].startswith("CHOOSE")]
+        assert store.champion(stage["id"], "ceiling")[1].fitness == 0.0
+        assert len(store.generations(stage["id"])) == 1
+
+
+def test_ceiling_check_needs_a_skill_that_only_chooses():
+    from esp.errors import InputError
+    from esp.method.syllabus import syllabus_from_dict, syllabus_to_dict
+
+    doc = syllabus_to_dict(_chooser(["LEFT TURN"]))
+    assert doc["skill"][3]["ceiling_check"] is True
+    assert syllabus_from_dict(doc, "x.toml").skills[3].ceiling_check is True
+    assert "ceiling_check" not in doc["skill"][2]
+    for key, value, reason in (("ceiling_check", 1, "true or false"),
+                               ("uses", [], "the skills it uses"),
+                               ("target_success", None, "target_success"),
+                               ("allow", {"muscles": True, "muscle_sigmas": False},
+                                "allow.muscles = false"),
+                               ("allow", {"muscles": False}, "muscle_sigmas")):
+        bad = json.loads(json.dumps(doc))
+        bad["skill"][3][key] = value
+        if value is None:
+            del bad["skill"][3][key]
+            bad["skill"][3]["success_before_stop"] = False
+        if key == "uses":  # a skill using nothing needs its muscles to act at all
+            bad["skill"][3]["allow"] = {"muscles": True, "muscle_sigmas": False}
+        with pytest.raises(InputError, match=rf"x\.toml.*CHOOSE.*ceiling_check.*{reason}"):
+            syllabus_from_dict(bad, "x.toml")
+
+
+def test_a_begun_stage_not_yet_picked_may_turn_its_ceiling_check_on(tmp_path):
+    import dataclasses
+
+    from esp.errors import InputError
+    from esp.method.amend import amend_plan
+
+    on = _chooser(["FORWARD LOCOMOTION", "LEFT TURN"])
+    off = dataclasses.replace(on, skills=on.skills[:3] + (
+        dataclasses.replace(on.skills[3], ceiling_check=False),))
+    p = RunPlan(syllabus=off, start=_turns_start(), overrides=CHOOSE)
+    assert run(tmp_path / "run", p, stop_after_generations=1) is None  # CHOOSE begun
+    with RunStore.open(tmp_path / "run", write=True) as store:
+        assert amend_plan(p, on, store).syllabus.skills[3].ceiling_check is True
+        with pytest.raises(InputError, match="may only turn ceiling_check on"):
+            amend_plan(dataclasses.replace(p, syllabus=on), off, store)
+        (stage,) = store.stages()
+        best = store.champion(stage["id"], "best")[1]
+        store.set_champion(stage["id"], "picked", 0, best.index, best.genome, best.fitness)
+        with pytest.raises(InputError, match="may only turn ceiling_check on"):
+            amend_plan(p, on, store)

@@ -4,8 +4,10 @@ A whole `paper` run outlasts a session, and the method improves meanwhile: a run
 with one syllabus can take another for the stages it has not begun. Every skill it has
 begun (or whose stage came with its start creature) must stay exactly as the run has
 it, and so must the pandemonium groups: what the run has already evolved and
-encapsulated was made under them. The one change a begun stage may take is more
-`attempts`, while it has not yet picked the attempt it goes on with. The amended plan
+encapsulated was made under them. The changes a begun stage may take, while it has not
+yet picked the attempt it goes on with, are more `attempts` and `ceiling_check` turned
+on (its check then asks no more than its used skills pass alone): either leaves every
+generation evolved so far as it is. The amended plan
 is written back to the run's settings, with a record of each amendment, so later
 resumes go on under it.
 """
@@ -37,8 +39,11 @@ def more_attempts_allowed(had: int, wants: int, skill: str, store: RunStore) -> 
     picked: the attempts run so far stay exactly as they are (each has its own seeds),
     and the choice between them is still to come. A skill the start creature came with
     has no stage to add to."""
-    if wants <= had:
-        return False
+    return wants > had and unpicked(skill, store)
+
+
+def unpicked(skill: str, store: RunStore) -> bool:
+    """Whether the run has begun a stage of `skill` and picked none of its attempts."""
     ids = [s["id"] for s in store.stages()
            if s["name"] == skill or s["name"].startswith(f"{skill} (attempt ")]
     return bool(ids) and all(store.champion(i, "picked") is None for i in ids)
@@ -60,11 +65,16 @@ def amend_plan(plan: RunPlan, syllabus: Syllabus, store: RunStore) -> RunPlan:
         changed = sorted(k for k in old_skills[i].keys() | new_skills[i].keys()
                          if old_skills[i].get(k) != new_skills[i].get(k))
         had, wants = plan.syllabus.skills[i].attempts, syllabus.skills[i].attempts
-        if changed == ["attempts"]:
-            if not more_attempts_allowed(had, wants, name, store):
+        if changed and set(changed) <= {"attempts", "ceiling_check"}:
+            if "attempts" in changed and not more_attempts_allowed(had, wants, name, store):
                 raise InputError(source, f"skill {name!r}", f"the run has begun this stage "
                                  f"with {had} attempts; it may only take more, and only "
                                  "before it has picked the attempt it goes on with")
+            if "ceiling_check" in changed and not (syllabus.skills[i].ceiling_check
+                                                   and unpicked(name, store)):
+                raise InputError(source, f"skill {name!r}", "the run has begun this stage; "
+                                 "it may only turn ceiling_check on, and only before it "
+                                 "has picked the attempt it goes on with")
         elif changed:
             raise InputError(source, f"skill {name!r}", "the run has begun this stage, so it "
                              f"must stay as the run has it ({', '.join(changed)} differ)")

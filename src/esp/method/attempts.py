@@ -51,6 +51,16 @@ and walked 2 of 4 held-out floors). An attempt so ended keeps the champion it ac
 not a hall-of-fame pick made on other draws (seed 14's: 0.897 of the common set). On
 the attempt's own draws instead, seed 14's generation-31 champion passed 0.923 of them
 and 0.821 of the common set, so that attempt ended and failed its check all the same.
+
+A skill with `ceiling_check` only chooses between the skills it uses (it may wire no
+muscle and no muscle sigma node), so on a trial they fail alone it cannot succeed:
+FIGHT OR FLIGHT strikes no disc its ATTACK misses. Its check then asks target_success
+or, where the skills it uses pass fewer of the common set's trials, as many as they
+pass: each scene run from the start by each used skill alone at 1, a scene passed if
+one of them passes it (its ceiling). Seed 8's ATTACK, alone, struck 38 of FIGHT OR
+FLIGHT's 52 common discs (0.731) where it struck 20 of its 24 held-out ones: asking
+0.8 there kept every attempt evolving for its 50 generations for a share no switch
+could reach.
 """
 
 from __future__ import annotations
@@ -63,7 +73,7 @@ from functools import partial
 from esp.evolve.loop import EvolutionResult, call_evaluate, score_of
 from esp.evolve.population import eval_seed, validation_seed
 from esp.evolve.settings import EvolutionSettings
-from esp.method.assess import CRITERIA, success_rate
+from esp.method.assess import CRITERIA, success_rate, trial_successes
 from esp.store.db import IndividualRow, RunStore
 from esp.tasks.evaluate import EvalRequest, Evaluation
 
@@ -129,6 +139,39 @@ def draws_figures(genomes: Sequence[dict], settings: EvolutionSettings, executor
     shares = ([statistics.fmean(success_rate(settings.task, r) for r in rs) for rs in runs]
               if settings.task in CRITERIA else means)
     return means, shares
+
+
+def uses_ceiling(genome: dict, settings: EvolutionSettings, executor,
+                 alone: Sequence[Callable[[dict, EvalRequest], Evaluation]]) -> float:
+    """The share of the common set (`settings` as for choice_requests) that `genome`
+    passes with the best of its used skills on each scene (module docstring); `alone`
+    evaluates it with one used skill held at 1, one function per used skill."""
+    criterion = CRITERIA[settings.task]
+    requests = choice_requests(settings)
+    found = executor.map(call_evaluate_with, [(fn, genome, r) for fn in alone
+                                              for r in requests])
+    n = len(requests)
+    shares = []
+    for k in range(n):
+        verdicts = [_scene_verdicts(criterion, found[u * n + k]) for u in range(len(alone))]
+        scenes = max(len(v) for v in verdicts)
+        # a failed evaluation passes none of its scenes
+        best = [any(v[s] for v in verdicts if v) for s in range(scenes)]
+        trials = trial_successes(settings.task, best)
+        shares.append(sum(trials) / len(trials) if trials else 0.0)
+    return statistics.fmean(shares)
+
+
+def call_evaluate_with(item: tuple) -> Evaluation:
+    """fn(genome, request) for one (fn, genome, request): what uses_ceiling maps over."""
+    fn, genome, request = item
+    return fn(genome, request)
+
+
+def _scene_verdicts(criterion, ev) -> list[bool]:
+    if not isinstance(ev, Evaluation) or ev.failure:
+        return []
+    return [bool(criterion.test(r)) for r in ev.details.get("scenarios", [])]
 
 
 def success_check(common: EvolutionSettings, executor,

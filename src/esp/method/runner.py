@@ -17,8 +17,9 @@ Everything lives in the run database, so `esp resume` continues from any point, 
 included. Stage rows are named after the skill ("LEFT TURN", then "LEFT TURN (attempt 2)",
 ...). Champions per stage row: "best" (the loop's), "fame" (with `hall_of_fame`: the
 attempt's champion from its last generations' bests, esp.method.attempts), "picked"
-(chosen to go on), and "encapsulated" (after encapsulation, with its fitness measured
-with its sigma held at 1).
+(chosen to go on), "encapsulated" (after encapsulation, with its fitness measured
+with its sigma held at 1), and on attempt 1 of a skill with `ceiling_check` "ceiling"
+(the start creature, its figure the share its used skills pass alone).
 Attempt a of skill i evolves with seed SeedSequence([run seed, i, a]).
 """
 
@@ -48,6 +49,7 @@ from esp.method.attempts import (
     fame_champion,
     passes_check,
     success_check,
+    uses_ceiling,
 )
 from esp.method.control import evaluate_driven, measure_gait_peak, measure_locomotion_direction
 from esp.method.encapsulate import copy_skill, encapsulate
@@ -222,6 +224,42 @@ class PandemoniumEvaluate:
         return evaluate_genome(enc, request, drive=drive_nodes(enc, {self.skill: 1.0}))
 
 
+@dataclass(frozen=True)
+class SkillAlone:
+    """The creature evaluated with one skill's sigma node held at 1 (the others as their
+    wires set them, unwired ones at 0): what a used skill does alone, for a stage's
+    `ceiling_check`. Picklable, like PluginEvaluate."""
+
+    skill: str
+    plugins: tuple[str, ...] = ()
+
+    def __call__(self, genome_json: dict, request: EvalRequest):
+        from esp.method.control import evaluate_driven
+
+        load_plugins(self.plugins)
+        return evaluate_driven(genome_from_dict(genome_json, "<run>"), request,
+                               {self.skill: 1.0})
+
+
+def stage_target_success(store: RunStore, plan: RunPlan, index: int, seed_doc: dict | None,
+                         executor) -> float | None:
+    """The share of the common set skill `index`'s check asks: its target_success, or
+    with `ceiling_check` no more than its used skills pass alone (esp.method.attempts),
+    measured once and kept as attempt 1's "ceiling" champion (the start creature)."""
+    skill = plan.syllabus.skills[index]
+    if not skill.ceiling_check or seed_doc is None:
+        return skill.target_success
+    stage_id = store.stage(stage_name(skill.name, 1),
+                           settings_to_dict(stage_settings(plan, index, 1)))
+    kept = store.champion(stage_id, "ceiling")
+    if kept is None:
+        share = uses_ceiling(seed_doc, stage_settings(plan, index, 0), executor,
+                             [SkillAlone(u, tuple(plan.plugins)) for u in skill.uses])
+        store.set_champion(stage_id, "ceiling", 0, -1, seed_doc, share)
+        kept = store.champion(stage_id, "ceiling")
+    return min(skill.target_success, kept[1].fitness)
+
+
 def _stage_seeds(seed_doc: dict | None, skill: SkillSpec,
                  syllabus: Syllabus) -> list[dict] | None:
     """Generation 0's seed genomes: the creature so far, and for each skill the stage
@@ -292,6 +330,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
         results, stage_ids = [], {}
         evaluate_fn = stage_evaluate(skill, syllabus, plan.plugins)
         common = stage_settings(plan, i, 0)  # the attempts' common set (esp.method.attempts)
+        target_success = stage_target_success(store, plan, i, seed_doc, executor)
         for a in range(1, skill.attempts + 1):
             settings = stage_settings(plan, i, a)
             if on_stage is not None:
@@ -302,7 +341,7 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                             seeds=_stage_seeds(seed_doc, skill, syllabus),
                             on_generation=on_generation,
                             accept=success_check(common, executor, evaluate_fn,
-                                                 skill.target_success)
+                                                 target_success)
                             if skill.success_before_stop else None)
             results.append((a, result))
             stage_ids[a] = store.stage(stage_name(skill.name, a), settings_to_dict(settings))
@@ -314,13 +353,13 @@ def run_syllabus(store: RunStore, plan: RunPlan, *, executor,
                 fame_champion(store, stage_ids[a], settings, executor, evaluate_fn,
                               skill.hall_of_fame)
             if settings.target_fitness is None or passes_check(
-                    result.reached_target, skill.target_success,
+                    result.reached_target, target_success,
                     partial(common_set_figures, store, stage_ids[a], common, executor,
                             evaluate_fn, True)):
                 break
         attempt = chosen_attempt(results, store=store, stage_ids=stage_ids, settings=common,
                                  executor=executor, evaluate_fn=evaluate_fn,
-                                 target_success=skill.target_success)
+                                 target_success=target_success)
         settings = stage_settings(plan, i, attempt)
         stage_id = stage_ids[attempt]
         picked = store.champion(stage_id, "picked")

@@ -26,6 +26,9 @@ A syllabus is TOML (docs/method.md has the full format):
                                      # skills the stage uses swapped (TURN FROM LIGHT)
     restart_on_takeover = false      # true: the skill's oscillators, delays and derivatives
                                      # start again whenever its sigma node turns on
+    ceiling_check = false            # true: target_success asks no more than the skills it
+                                     # uses pass alone (a skill that only chooses between
+                                     # them; esp.method.attempts)
 
 Loading validates everything before anything runs and explains each mistake with the
 file, the skill and the key (esp.errors.InputError).
@@ -47,7 +50,7 @@ from esp.tasks.registry import get_task, load_plugins
 _TOP_KEYS = {"name", "description", "defaults", "skill", "pandemonium"}
 _SKILL_KEYS = {"name", "task", "uses", "params", "allow", "evolution", "attempts", "copies",
                "swapped_copies", "target_success", "hall_of_fame", "restart_on_takeover",
-               "success_before_stop"}
+               "success_before_stop", "ceiling_check"}
 _ALLOW_KEYS = ("muscles", "photoreceptors", "body", "muscle_sigmas")
 # Settings a skill may not set in `evolution`: they come from `task` and `params`, or
 # (workers, executor) never change results and belong to the command line.
@@ -84,6 +87,7 @@ class SkillSpec:
     hall_of_fame: int | None = None
     restart_on_takeover: bool = False
     success_before_stop: bool = False
+    ceiling_check: bool = False
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -143,6 +147,8 @@ def syllabus_to_dict(s: Syllabus) -> dict:
             out["restart_on_takeover"] = True
         if k.success_before_stop:
             out["success_before_stop"] = True
+        if k.ceiling_check:
+            out["ceiling_check"] = True
         return out
 
     return {"name": s.name, "description": s.description, "defaults": dict(s.defaults),
@@ -316,12 +322,22 @@ def _skill(raw: Any, i: int, source: str, first: bool) -> SkillSpec:
     if not values["muscle_sigmas"] and not uses and not values["muscles"]:
         bad(f"{where}.allow.muscle_sigmas", "false leaves the skill no way to act: it uses "
             "no skill and may add no muscle")
+    ceiling = raw.get("ceiling_check", False)
+    if not isinstance(ceiling, bool):
+        bad(f"{where}.ceiling_check", f"expected true or false, got {ceiling!r}")
+    if ceiling and (target_success is None or not uses):
+        bad(f"{where}.ceiling_check", "needs the skill's target_success and the skills it "
+            "uses")
+    if ceiling and (values["muscles"] or values["muscle_sigmas"]):
+        bad(f"{where}.ceiling_check", "needs allow.muscles = false and allow.muscle_sigmas "
+            "= false: a skill that may move muscles itself can do more than the skills it "
+            "uses, so theirs is not its ceiling")
     return SkillSpec(name=name, task=task, params=dict(params), uses=tuple(uses),
                      allow=Allow(**values), evolution=dict(evolution), attempts=attempts,
                      copies=tuple(copies), swapped_copies=tuple(swapped),
                      target_success=None if target_success is None else float(target_success),
                      hall_of_fame=fame, restart_on_takeover=restart,
-                     success_before_stop=before_stop)
+                     success_before_stop=before_stop, ceiling_check=ceiling)
 
 
 def mirrored_uses(skill: SkillSpec, skills: Sequence[SkillSpec]) -> tuple[str, str] | None:
