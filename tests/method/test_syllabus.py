@@ -124,9 +124,11 @@ def test_the_paper_fight_or_flight_acts_only_through_attack_and_retreat():
     s = load_syllabus("paper")
     kept_off = [k.name for k in s.skills if not k.allow.muscle_sigmas]
     assert kept_off == ["FIGHT OR FLIGHT"]
+    assert [k.name for k in s.skills if k.ceiling_check] == ["FIGHT OR FLIGHT"]
     assert syllabus_from_dict(syllabus_to_dict(s), "again").skills == s.skills
-    # a run saved before the key existed reads it as open
+    # a run saved before the keys existed reads them as open and off
     saved = syllabus_to_dict(s)
     for skill in saved["skill"]:
         skill["allow"].pop("muscle_sigmas")
+        skill.pop("ceiling_check", None)
     assert all(k.allow.muscle_sigmas for k in syllabus_from_dict(saved, "old").skills)

@@ -236,7 +236,7 @@ def cmd_resume(args: argparse.Namespace, core) -> int:
 
             amended = amend_plan(plan, load_syllabus(args.syllabus, plan.plugins), store)
             write_amendment(store, plan, amended)
-            print(f"{args.run}: stages not begun now follow {amended.syllabus.source}",
+            print(f"{args.run}: goes on with {amended.syllabus.source}",
                   file=sys.stderr)
             plan = amended
         if args.workers is not None:
