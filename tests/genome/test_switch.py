@@ -11,7 +11,7 @@ from esp.brain.compile import compile_brain
 from esp.brain.reference import ReferenceBrain
 from esp.evolve.population import Variation, built_frame, initial_population
 from esp.evolve.settings import EvolutionSettings
-from esp.genome.codec import genome_to_dict, load_genome, validate
+from esp.genome.codec import genome_from_dict, genome_to_dict, load_genome, validate
 from esp.genome.limits import DEFAULT_LIMITS
 from esp.genome.mutate import Permissions
 from esp.genome.switch import random_switch_network
@@ -175,3 +175,40 @@ def test_a_stage_asking_for_pitched_switch_eyes_gets_them_in_generation_zero(sid
         assert len(eyes) == new_eyes
         for eye in eyes:
             assert -70.0 - 1e-6 <= _pitch(rotation, eye["direction"]) <= -50.0 + 1e-6
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_a_switch_can_be_asked_to_latch_and_hand_over_to_the_second_skill(seed):
+    switched = random_switch_network(np.random.default_rng(seed), CREATURE, PAIR,
+                                     latched=1.0, to_second=1.0)
+    assert any(n.type == "sum" and n.id in n.inputs for n in switched.brain)
+    out = _run(switched, [0.0] * 6 + [1.0] * 6 + [0.0] * 6)
+    assert out[5] == (1.0, 0.0)  # ATTACK until the eye fires,
+    assert out[11] == out[17] == (0.0, 1.0)  # then RETREAT, held
+    # the other way round, never latched
+    other = random_switch_network(np.random.default_rng(seed), CREATURE, PAIR,
+                                  latched=0.0, to_second=0.0)
+    assert not any(n.type == "sum" and n.id in n.inputs for n in other.brain)
+    out = _run(other, [0.0] * 6 + [1.0] * 6 + [0.0] * 6)
+    assert out[5] == out[17] == (0.0, 1.0) and out[11] == (1.0, 0.0)
+
+
+def test_a_stage_asking_for_latched_ordered_switches_gets_them_in_generation_zero():
+    from esp.errors import InputError
+    from esp.evolve.settings import settings_from_dict
+
+    seed = genome_to_dict(CREATURE)
+    settings = EvolutionSettings(population=9, switch_networks=0.5, switch_latched=1.0,
+                                 switch_to_second=1.0)
+    variation = Variation(permissions=Permissions(body=False, muscles=False, uses=PAIR)
+                          ).with_settings(settings)
+    switched = [genome_from_dict(i.genome) for i in initial_population(settings, variation,
+                                                                       [seed])
+                if i.origin == "switch"]
+    assert len(switched) == 4
+    for g in switched:
+        out = _run(g, [0.0] * 6 + [1.0] * 6 + [0.0] * 6)
+        assert out[5] == (1.0, 0.0) and out[17] == (0.0, 1.0)
+    for key in ("switch_latched", "switch_to_second"):
+        with pytest.raises(InputError, match=rf"s\.toml.*{key}.*chance in \[0, 1\]"):
+            settings_from_dict({key: 1.5}, "s.toml")

@@ -27,6 +27,7 @@ from esp.genome.mutate import MutationRates, Permissions, mutate
 from esp.genome.random import random_genome, random_skill_network
 from esp.genome.steer import SIDE_RANGE as STEERING_SIDES
 from esp.genome.steer import random_steering_network
+from esp.genome.switch import LATCH_PROBABILITY as SWITCH_LATCHED
 from esp.genome.switch import LEVEL_RANGE as SWITCH_LEVELS
 from esp.genome.switch import random_switch_network
 
@@ -96,6 +97,8 @@ class Variation:
     # degrees either side of the locomotion heading of a switch's two eyes (None: one)
     switch_sides: tuple[float, float] | None = None
     switch_levels: tuple[float, float] = SWITCH_LEVELS
+    switch_latched: float = SWITCH_LATCHED  # chance of a latch
+    switch_to_second: float = 0.5  # chance the eye turns on the second used skill
 
     def with_settings(self, settings: EvolutionSettings) -> Variation:
         """These operators with a stage's mutation rates, steering and approach eye
@@ -109,7 +112,9 @@ class Variation:
                                        settings.approach_side_max),
                        switch_pitch=None if pitch[0] is None else pitch,
                        switch_sides=None if sides[0] is None else sides,
-                       switch_levels=(settings.switch_level_min, settings.switch_level_max))
+                       switch_levels=(settings.switch_level_min, settings.switch_level_max),
+                       switch_latched=settings.switch_latched,
+                       switch_to_second=settings.switch_to_second)
 
     def random(self, rng: np.random.Generator) -> dict:
         return _plain(genome_to_dict(random_genome(rng, limits=self.limits)))
@@ -136,7 +141,9 @@ class Variation:
         g = random_switch_network(rng, g, tuple(self.permissions.uses), limits=self.limits,
                                   new_eyes=self.permissions.photoreceptors,
                                   eye_pitch=pitch, eye_sides=sides,
-                                  levels=self.switch_levels)
+                                  levels=self.switch_levels,
+                                  latched=self.switch_latched,
+                                  to_second=self.switch_to_second)
         return _plain(genome_to_dict(g))
 
     @property

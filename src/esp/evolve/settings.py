@@ -84,6 +84,13 @@ class EvolutionSettings:
         0.05, "a switch network's threshold on its eye is at least this", cli=True)
     switch_level_max: float = _opt(
         0.95, "... and at most this (drawn between the two)", cli=True)
+    switch_latched: float = _opt(
+        0.5, "the chance that a switch network latches (holds its eye's first reading "
+        "over the level from then on)", cli=True)
+    switch_to_second: float = _opt(
+        0.5, "the chance that a switch network runs the first skill the stage uses until "
+        "its eye reads over the level, then the second (else the other way round)",
+        cli=True)
     steering_networks: float = _opt(
         0.0, "of a generation 0 grown from seed genomes for a stage that uses two skills "
         "and may grow eyes, the fraction that is a seed given a random steering network "
@@ -394,6 +401,9 @@ def _check(s: EvolutionSettings, source: str) -> None:
     if not 0.0 <= s.switch_level_min <= s.switch_level_max <= 1.0:
         bad("switch_level_min", "switch_level_min and switch_level_max must satisfy "
             f"0 <= min <= max <= 1, got {s.switch_level_min} and {s.switch_level_max}")
+    for name in ("switch_latched", "switch_to_second"):
+        if not 0.0 <= getattr(s, name) <= 1.0:
+            bad(name, f"must be a chance in [0, 1], got {getattr(s, name)}")
     if s.stall_generations < 0:
         bad("stall_generations", f"must be 0 (never) or more, got {s.stall_generations}")
     if s.stall_generations and any(s.variation):

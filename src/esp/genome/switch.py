@@ -58,7 +58,9 @@ def random_switch_network(rng: np.random.Generator, genome: Genome, skills: tupl
                           new_eyes: bool = True,
                           eye_pitch: tuple[float, float, np.ndarray] | None = None,
                           eye_sides: tuple[float, float, float] | None = None,
-                          levels: tuple[float, float] = LEVEL_RANGE) -> Genome:
+                          levels: tuple[float, float] = LEVEL_RANGE,
+                          latched: float = LATCH_PROBABILITY,
+                          to_second: float = 0.5) -> Genome:
     """The creature with a switch between two learned skills (module docstring): an eye
     (a new one on the root facing a random way, when `new_eyes` and the limits allow,
     else one it has), threshold (level drawn from `levels`), maybe a latch, and the
@@ -68,7 +70,9 @@ def random_switch_network(rng: np.random.Generator, genome: Genome, skills: tupl
     (fewest, most degrees either side of the heading, the locomotion heading's world
     angle in radians): two such eyes, mirrored about the heading, either one switching
     (module docstring); a single eye where there is no room for two. The creature
-    unchanged if it has no eye to use or no room for the nodes."""
+    unchanged if it has no eye to use or no room for the nodes. `latched`: the chance of
+    a latch; `to_second`: the chance that the eye, once over the level, turns on the
+    second of `skills` (the first runs until then), else the first."""
     sigma = {k.name: k.sigma for k in genome.skills}
     pair = eye_pitch is not None and eye_sides is not None and new_eyes
     # room for the eye nodes, a threshold each, their sum, a latch and a complement
@@ -94,12 +98,13 @@ def random_switch_network(rng: np.random.Generator, genome: Genome, skills: tupl
     if len(eyes) == 2:
         nodes.append(BrainNode(id=nid + 2, type="sum", inputs=(nid, nid + 1)))
         nid = switch = nid + 2
-    if rng.random() < LATCH_PROBABILITY:
+    if rng.random() < latched:
         nodes.append(BrainNode(id=nid + 1, type="sum", inputs=(nid, nid + 1)))
         switch = nid + 1
     off = BrainNode(id=switch + 1, type="complement", inputs=(switch,))
     nodes.append(off)
-    on_skill, off_skill = skills if rng.random() < 0.5 else skills[::-1]
+    # drawn so that 0.5 keeps the generator's earlier draws
+    on_skill, off_skill = skills if rng.random() < 1.0 - to_second else skills[::-1]
     extra = {sigma[on_skill]: switch, sigma[off_skill]: off.id}
     brain = tuple(replace(n, inputs=n.inputs + (extra[n.id],)) if n.id in extra else n
                   for n in genome.brain)
