@@ -148,24 +148,17 @@ def uses_ceiling(genome: dict, settings: EvolutionSettings, executor,
     evaluates it with one used skill held at 1, one function per used skill."""
     criterion = CRITERIA[settings.task]
     requests = choice_requests(settings)
-    found = executor.map(call_evaluate_with, [(fn, genome, r) for fn in alone
-                                              for r in requests])
-    n = len(requests)
+    found = [executor.map(partial(call_evaluate, fn), [(genome, r) for r in requests])
+             for fn in alone]
     shares = []
-    for k in range(n):
-        verdicts = [_scene_verdicts(criterion, found[u * n + k]) for u in range(len(alone))]
+    for k in range(len(requests)):
+        verdicts = [_scene_verdicts(criterion, runs[k]) for runs in found]
         scenes = max(len(v) for v in verdicts)
         # a failed evaluation passes none of its scenes
         best = [any(v[s] for v in verdicts if v) for s in range(scenes)]
         trials = trial_successes(settings.task, best)
         shares.append(sum(trials) / len(trials) if trials else 0.0)
     return statistics.fmean(shares)
-
-
-def call_evaluate_with(item: tuple) -> Evaluation:
-    """fn(genome, request) for one (fn, genome, request): what uses_ceiling maps over."""
-    fn, genome, request = item
-    return fn(genome, request)
 
 
 def _scene_verdicts(criterion, ev) -> list[bool]:

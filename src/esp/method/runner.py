@@ -234,8 +234,6 @@ class SkillAlone:
     plugins: tuple[str, ...] = ()
 
     def __call__(self, genome_json: dict, request: EvalRequest):
-        from esp.method.control import evaluate_driven
-
         load_plugins(self.plugins)
         return evaluate_driven(genome_from_dict(genome_json, "<run>"), request,
                                {self.skill: 1.0})
