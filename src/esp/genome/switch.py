@@ -7,10 +7,11 @@ latched (a `sum` node fed by its own output, so the first reading over the level
 from then on), drives one skill's sigma node, and its complement the other's: the
 second skill runs until the eye first reads over the level, then the first (which of
 the two runs first, and whether it latches, are drawn: EvolutionSettings.switch_to_second
-and switch_latched give the chances). Measured on seed 3's FIGHT OR FLIGHT (docs/results.md): an upward eye over 0.9, latched, scored
-0.340 where the evolved switch reached 0.272; unlatched, the eye of a rolling body
-turned away and back and the creature dithered (at most 0.030); a sigma held at 0.5
-instead of 1 ran its skill at half strength and struck nothing. Evolution starting from
+and switch_latched give the chances). Measured on seed 3's FIGHT OR FLIGHT
+(docs/results.md): an upward eye over 0.9, latched, scored 0.340 where the evolved
+switch reached 0.272; unlatched, the eye of a rolling body turned away and back and the
+creature dithered (at most 0.030); a sigma held at 0.5 instead of 1 ran its skill at
+half strength and struck nothing. Evolution starting from
 the bare creature has to find the eye, the level, the latch and both wires at once;
 EvolutionSettings.switch_networks puts such guesses into generation 0.
 
