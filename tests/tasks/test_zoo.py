@@ -135,7 +135,8 @@ def test_a_collected_run_still_scores_and_assesses_as_recorded(folder):
 
     report = json.loads((folder / "assess.json").read_text())
     names = [s["skill"] for s in report["stages"]]
-    given = sum(s["chosen"] == "start creature" for s in report["stages"])
+    # "start creature", or "start creature (zoo/LINE)" for one an earlier line came with
+    given = sum(s["chosen"].startswith("start creature") for s in report["stages"])
     for n, stage in enumerate(report["stages"], 1):
         genome = load_genome(folder / stage["file"])  # a start creature knows all it had
         assert [k.name for k in genome.skills] == names[:max(n, given)]
